@@ -1,0 +1,35 @@
+#include "app/cli.h"
+
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace shutter {
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"shutter: an animation renderer about alias, and how to beat it", "shutter"};
+  app.set_version_flag("--version", SHUTTER_VERSION);
+  app.require_subcommand(1);
+  CommandAction action;
+  add_render_command(app, action);
+  add_encode_command(app, action);
+  add_montage_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    action();
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "shutter: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "shutter: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace shutter

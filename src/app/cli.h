@@ -1,0 +1,9 @@
+#pragma once
+
+namespace shutter {
+
+// The shutter command line. Returns the process exit status: 0 on success, 2 for input the
+// user can fix (the message says what and where), 1 for anything else.
+int run_cli(int argc, char** argv);
+
+}  // namespace shutter

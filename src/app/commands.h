@@ -1,0 +1,15 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace shutter {
+
+// Each command registers its subcommand and returns the action to run once parsing succeeded.
+using CommandAction = std::function<void()>;
+
+void add_render_command(CLI::App& app, CommandAction& action);
+void add_encode_command(CLI::App& app, CommandAction& action);
+void add_montage_command(CLI::App& app, CommandAction& action);
+
+}  // namespace shutter

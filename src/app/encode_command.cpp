@@ -1,0 +1,47 @@
+#include "app/commands.h"
+#include "core/error.h"
+#include "io/frame_source.h"
+#include "io/make_sink.h"
+
+namespace shutter {
+
+namespace {
+
+struct EncodeOptions {
+  std::string input;
+  std::string output;
+  double fps = 0;
+  int crf = 18;
+};
+
+void run_encode(const EncodeOptions& o) {
+  auto source = open_frames(o.input);
+  auto first = source->next();
+  if (!first) throw InputError(o.input + ": no frames");
+  const double fps = o.fps > 0 ? o.fps : (source->fps() > 0 ? source->fps() : 24.0);
+  auto sink = make_sink(o.output, {.width = first->width(),
+                                   .height = first->height(),
+                                   .fps = fps,
+                                   .crf = o.crf});
+  std::int64_t frame = 0;
+  for (std::optional<Image> image = std::move(first); image; image = source->next()) {
+    sink->write(frame++, *image);
+  }
+  sink->finish();
+}
+
+}  // namespace
+
+void add_encode_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<EncodeOptions>();
+  CLI::App* cmd = app.add_subcommand("encode", "Assemble an image sequence (or video) into a video");
+  cmd->add_option("input", o->input, "Input: frames_%04d.png / .exr, or a video")->required();
+  cmd->add_option("-o,--output", o->output, "Output video (.mp4 or .mkv) or image sequence")
+      ->required();
+  cmd->add_option("--fps", o->fps, "Frames per second (default: the input's, else 24)")
+      ->check(CLI::Range(0.001, 1000.0));
+  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));
+  cmd->callback([&action, o] { action = [o] { run_encode(*o); }; });
+}
+
+}  // namespace shutter

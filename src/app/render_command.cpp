@@ -1,0 +1,137 @@
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "anim/sequence_renderer.h"
+#include "app/commands.h"
+#include "app/progress_line.h"
+#include "core/error.h"
+#include "io/make_sink.h"
+#include "io/text_file.h"
+#include "render/embree_device.h"
+#include "render/scene_geometry.h"
+#include "sampling/pattern_factory.h"
+#include "scene/scene_loader.h"
+
+namespace shutter {
+
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string output;
+  std::string frames;
+  std::string resolution;
+  int spp = 16;
+  std::string pattern = "jittered";
+  std::optional<double> shutter_angle;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  bool quiet = false;
+  std::string stats;
+  int crf = 18;
+};
+
+std::pair<int, int> parse_resolution(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < 1 || h < 1 || w > 8192 || h > 8192) {
+    throw InputError("--resolution " + text + ": expected WxH, each from 1 to 8192");
+  }
+  return {w, h};
+}
+
+nlohmann::json frame_json(const FrameRecord& r) {
+  return {{"frame", r.frame},
+          {"samples", r.render.samples},
+          {"render_seconds", r.render.seconds},
+          {"write_seconds", r.write_seconds},
+          {"samples_per_second", r.render.seconds > 0 ? r.render.samples / r.render.seconds : 0}};
+}
+
+void run_render(const RenderOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  RenderSettings settings;
+  std::tie(settings.width, settings.height) =
+      o.resolution.empty() ? std::pair{scene.camera.width, scene.camera.height}
+                           : parse_resolution(o.resolution);
+  settings.samples_per_pixel = o.spp;
+  settings.seed = o.seed;
+  settings.shutter = Shutter::from_angle(o.shutter_angle.value_or(scene.animation.shutter_angle));
+  const FrameRange range = parse_frame_range(o.frames, scene.animation.frames);
+  const auto pattern = make_pattern({.name = o.pattern, .dims = 3});
+  const BoxFilter filter;
+
+  const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(threads));
+  EmbreeDevice device;
+  const SceneGeometry geometry(device, scene);
+  const FrameRenderer renderer(geometry, *pattern, filter, settings);
+  auto sink = make_sink(o.output, {.width = settings.width,
+                                   .height = settings.height,
+                                   .fps = scene.animation.fps,
+                                   .crf = o.crf});
+
+  nlohmann::json frames = nlohmann::json::array();
+  ProgressLine progress(o.quiet, range.count());
+  std::uint64_t samples = 0;
+  double seconds = 0;
+  render_sequence(renderer, range, *sink, [&](const FrameRecord& r) {
+    progress.update(r);
+    samples += r.render.samples;
+    seconds += r.render.seconds;
+    frames.push_back(frame_json(r));
+  });
+
+  if (!o.stats.empty()) {
+    nlohmann::json stats = {
+        {"scene", o.scene},
+        {"output", o.output},
+        {"resolution", {settings.width, settings.height}},
+        {"spp", settings.samples_per_pixel},
+        {"pattern", pattern->name()},
+        {"shutter_open", settings.shutter.open()},
+        {"shutter_close", settings.shutter.close()},
+        {"seed", settings.seed},
+        {"threads", threads},
+        {"frames", frames},
+        {"total",
+         {{"frames", range.count()},
+          {"samples", samples},
+          {"render_seconds", seconds},
+          {"samples_per_second", seconds > 0 ? samples / seconds : 0}}}};
+    write_text_file(o.stats, stats.dump(2) + "\n");
+  }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene's frames to a video or images");
+  cmd->add_option("scene", o->scene, "Scene file (TOML)")->required();
+  cmd->add_option("-o,--output", o->output,
+                  "Output: out.mp4 (H.264), out.mkv (lossless FFV1), frame_%04d.exr or .png")
+      ->required();
+  cmd->add_option("--frames", o->frames, "Frames A-B or A (default: all)");
+  cmd->add_option("--resolution", o->resolution, "WxH (default: the scene's)");
+  cmd->add_option("--spp", o->spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--pattern", o->pattern, "Sampling pattern")
+      ->check(CLI::IsMember(pattern_names()));
+  cmd->add_option("--shutter-angle", o->shutter_angle,
+                  "Shutter angle in degrees, 0 = instantaneous (default: the scene's)")
+      ->check(CLI::Range(0.0, 360.0));
+  cmd->add_option("--seed", o->seed, "Seed of every random choice");
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress line");
+  cmd->add_option("--stats", o->stats, "Write per-frame statistics as JSON");
+  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));
+  cmd->callback([&action, o] { action = [o] { run_render(*o); }; });
+}
+
+}  // namespace shutter

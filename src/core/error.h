@@ -1,0 +1,15 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace shutter {
+
+// An error the user can fix (bad scene, bad option, unwritable path). The app prints its
+// message alone and exits with status 2; any other exception is a bug and exits with 1.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace shutter

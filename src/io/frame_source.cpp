@@ -1,0 +1,77 @@
+#include "io/frame_source.h"
+
+#include <sstream>
+
+#include "core/error.h"
+#include "core/srgb.h"
+#include "io/frame_pattern.h"
+#include "io/image_file.h"
+#include "io/video_reader.h"
+
+namespace shutter {
+
+namespace {
+
+class VideoFrames final : public FrameSource {
+ public:
+  explicit VideoFrames(const std::string& path) : reader_(path) {}
+  std::optional<Image> next() override {
+    auto frame = reader_.next();
+    if (!frame) return std::nullopt;
+    return to_linear(frame->image);
+  }
+  double fps() const override { return reader_.fps(); }
+
+ private:
+  VideoReader reader_;
+};
+
+class SequenceFrames final : public FrameSource {
+ public:
+  explicit SequenceFrames(std::vector<FramePattern::Match> files) : files_(std::move(files)) {}
+  std::optional<Image> next() override {
+    if (index_ >= files_.size()) return std::nullopt;
+    return read_image(files_[index_++].path);
+  }
+  double fps() const override { return 0; }
+
+ private:
+  std::vector<FramePattern::Match> files_;
+  std::size_t index_ = 0;
+};
+
+std::vector<FramePattern::Match> checked_sequence(const FramePattern& pattern) {
+  auto files = pattern.existing();
+  if (files.empty()) throw InputError(pattern.text() + ": no frames match");
+  std::ostringstream problems;
+  std::size_t shown = 0;
+  auto report = [&](const std::string& what) {
+    if (shown++ < 20) problems << "\n  " << what;
+  };
+  for (std::size_t i = 1; i < files.size(); ++i) {
+    const std::int64_t prev = files[i - 1].frame, cur = files[i].frame;
+    if (cur == prev) report("frame " + std::to_string(cur) + " twice: " + files[i - 1].path +
+                            " and " + files[i].path);
+    for (std::int64_t f = prev + 1; f < cur && shown <= 20; ++f) {
+      report("frame " + std::to_string(f) + " missing: " + pattern.path(f));
+    }
+  }
+  if (shown) {
+    throw InputError(pattern.text() + ": the sequence from frame " +
+                     std::to_string(files.front().frame) + " to " +
+                     std::to_string(files.back().frame) + " is not complete:" + problems.str() +
+                     (shown > 20 ? "\n  ..." : ""));
+  }
+  return files;
+}
+
+}  // namespace
+
+std::unique_ptr<FrameSource> open_frames(const std::string& path) {
+  if (auto pattern = FramePattern::parse(path)) {
+    return std::make_unique<SequenceFrames>(checked_sequence(*pattern));
+  }
+  return std::make_unique<VideoFrames>(path);
+}
+
+}  // namespace shutter

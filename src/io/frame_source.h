@@ -1,0 +1,26 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/image.h"
+
+namespace shutter {
+
+// Frames read back in order from a video or an image sequence, as linear RGB, so that every
+// tool that reads frames (encode, montage, compare, analyse) takes either kind of input.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual std::optional<Image> next() = 0;
+  // Frames per second where the input says (videos); 0 for image sequences.
+  virtual double fps() const = 0;
+};
+
+// A path with %d (frame_%04d.png) is a sequence: it must have no missing or duplicated frame
+// numbers between its first and last file, or the error lists them. Anything else is decoded
+// as a video.
+std::unique_ptr<FrameSource> open_frames(const std::string& path);
+
+}  // namespace shutter

@@ -1,0 +1,16 @@
+#pragma once
+
+#include <string>
+
+#include "core/image.h"
+
+namespace shutter {
+
+// Writes a frame through OpenImageIO, atomically: .exr as 32-bit float linear RGB, .png (and
+// any other 8-bit format) as sRGB. Errors name the file.
+void write_image(const std::string& path, const Image& image);
+
+// Reads an image as linear RGB: 8-bit files are taken to be sRGB, float files linear.
+Image read_image(const std::string& path);
+
+}  // namespace shutter

@@ -1,0 +1,21 @@
+#include "io/libav_error.h"
+
+extern "C" {
+#include <libavutil/error.h>
+}
+
+#include <stdexcept>
+
+namespace shutter {
+
+std::string libav_error_text(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+void check_libav(int code, const std::string& what) {
+  if (code < 0) throw std::runtime_error(what + ": " + libav_error_text(code));
+}
+
+}  // namespace shutter

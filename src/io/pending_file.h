@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+
+namespace shutter {
+
+// An output written under a temporary name beside its final path and renamed into place by
+// commit(), so a reader never sees a half-written file. Destroyed uncommitted (an error, a
+// cancelled render), it removes what was written.
+class PendingFile {
+ public:
+  explicit PendingFile(std::string final_path);
+  ~PendingFile();
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+
+  const std::string& temp_path() const { return temp_; }
+  const std::string& final_path() const { return final_; }
+  // Renames the temporary file to the final path; throws InputError if that fails.
+  void commit();
+
+ private:
+  std::string final_;
+  std::string temp_;
+  bool committed_ = false;
+};
+
+}  // namespace shutter

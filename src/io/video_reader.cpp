@@ -1,0 +1,120 @@
+#include "io/video_reader.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+
+#include "core/error.h"
+#include "io/libav_error.h"
+
+namespace shutter {
+
+struct VideoReader::State {
+  std::string path;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* decoder = nullptr;
+  AVPacket* packet = nullptr;
+  AVFrame* frame = nullptr;
+  SwsContext* scaler = nullptr;
+  int stream = -1;
+  bool draining = false;
+
+  ~State() {
+    sws_freeContext(scaler);
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    avcodec_free_context(&decoder);
+    avformat_close_input(&format);
+  }
+
+  Rgb8Image convert() {
+    Rgb8Image out(frame->width, frame->height);
+    if (frame->format == AV_PIX_FMT_GBRP) {
+      for (int y = 0; y < out.height; ++y) {
+        const std::uint8_t* g = frame->data[0] + y * frame->linesize[0];
+        const std::uint8_t* b = frame->data[1] + y * frame->linesize[1];
+        const std::uint8_t* r = frame->data[2] + y * frame->linesize[2];
+        std::uint8_t* o = out.row(y);
+        for (int x = 0; x < out.width; ++x) {
+          o[3 * x] = r[x];
+          o[3 * x + 1] = g[x];
+          o[3 * x + 2] = b[x];
+        }
+      }
+      return out;
+    }
+    scaler = sws_getCachedContext(scaler, frame->width, frame->height,
+                                  static_cast<AVPixelFormat>(frame->format), out.width,
+                                  out.height, AV_PIX_FMT_RGB24,
+                                  SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr,
+                                  nullptr, nullptr);
+    if (!scaler) throw std::runtime_error(path + ": cannot convert its pixel format");
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    const int full = frame->color_range == AVCOL_RANGE_JPEG ? 1 : 0;
+    sws_setColorspaceDetails(scaler, bt709, full, bt709, 1, 0, 1 << 16, 1 << 16);
+    std::uint8_t* dst[1] = {out.pixels.data()};
+    const int stride[1] = {3 * out.width};
+    sws_scale(scaler, frame->data, frame->linesize, 0, frame->height, dst, stride);
+    return out;
+  }
+};
+
+VideoReader::VideoReader(const std::string& path) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.path = path;
+  const int opened = avformat_open_input(&s.format, path.c_str(), nullptr, nullptr);
+  if (opened < 0) throw InputError("cannot read video " + path + ": " + libav_error_text(opened));
+  check_libav(avformat_find_stream_info(s.format, nullptr), "reading " + path);
+  const AVCodec* codec = nullptr;
+  s.stream = av_find_best_stream(s.format, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
+  if (s.stream < 0 || !codec) throw InputError(path + ": no decodable video stream");
+  s.decoder = avcodec_alloc_context3(codec);
+  check_libav(avcodec_parameters_to_context(s.decoder, s.format->streams[s.stream]->codecpar),
+              "reading " + path);
+  check_libav(avcodec_open2(s.decoder, codec, nullptr), "opening the decoder for " + path);
+  s.packet = av_packet_alloc();
+  s.frame = av_frame_alloc();
+}
+
+VideoReader::~VideoReader() = default;
+
+int VideoReader::width() const { return state_->decoder->width; }
+int VideoReader::height() const { return state_->decoder->height; }
+double VideoReader::fps() const {
+  return av_q2d(state_->format->streams[state_->stream]->avg_frame_rate);
+}
+std::string VideoReader::codec_name() const { return state_->decoder->codec->name; }
+
+std::optional<DecodedFrame> VideoReader::next() {
+  State& s = *state_;
+  for (;;) {
+    const int r = avcodec_receive_frame(s.decoder, s.frame);
+    if (r == 0) {
+      const AVRational base = s.format->streams[s.stream]->time_base;
+      DecodedFrame out{s.convert(), static_cast<double>(s.frame->best_effort_timestamp) * av_q2d(base)};
+      av_frame_unref(s.frame);
+      return out;
+    }
+    if (r == AVERROR_EOF) return std::nullopt;
+    if (r != AVERROR(EAGAIN)) check_libav(r, "decoding " + s.path);
+    if (s.draining) return std::nullopt;
+    // The decoder wants input: feed it the next packet of our stream, or start draining.
+    for (;;) {
+      const int read = av_read_frame(s.format, s.packet);
+      if (read < 0) {
+        s.draining = true;
+        check_libav(avcodec_send_packet(s.decoder, nullptr), "decoding " + s.path);
+        break;
+      }
+      const bool ours = s.packet->stream_index == s.stream;
+      const int sent = ours ? avcodec_send_packet(s.decoder, s.packet) : 0;
+      av_packet_unref(s.packet);
+      check_libav(sent, "decoding " + s.path);
+      if (ours) break;
+    }
+  }
+}
+
+}  // namespace shutter

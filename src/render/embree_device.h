@@ -1,0 +1,33 @@
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <mutex>
+#include <string>
+
+namespace shutter {
+
+// Owns the Embree device and collects what Embree reports through its error callback, which
+// cannot throw across the C API; check() turns a recorded error into an exception.
+class EmbreeDevice {
+ public:
+  EmbreeDevice();
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+
+  RTCDevice get() const { return device_; }
+  void check(const char* context) const;
+
+ private:
+  static void on_error(void* user, RTCError code, const char* message);
+
+  RTCDevice device_;
+  mutable std::mutex mutex_;
+  mutable std::string first_error_;
+};
+
+// Embree is much slower on denormals; TBB worker threads start without these flags.
+void enable_flush_denormals();
+
+}  // namespace shutter

@@ -1,0 +1,130 @@
+#include "render/frame_renderer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <vector>
+
+#include "core/hash.h"
+#include "render/frame_scene.h"
+
+namespace shutter {
+
+namespace {
+
+constexpr int tile_size = 16;
+constexpr int packet_side = 4;
+constexpr int packet_size = packet_side * packet_side;
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& pattern,
+                             const PixelFilter& filter, const RenderSettings& settings)
+    : geometry_(geometry),
+      pattern_(pattern),
+      filter_(filter),
+      settings_(settings),
+      camera_(geometry.scene().camera, settings.width, settings.height) {}
+
+Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
+  const auto start = std::chrono::steady_clock::now();
+  const int width = settings_.width, height = settings_.height;
+  const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
+  const double duration = geometry_.scene().frame_duration();
+  const double frame_time = static_cast<double>(frame) * duration;
+  const Shutter& shutter = settings_.shutter;
+  const double open = shutter.time_at(0, frame_time, duration);
+  const double close = shutter.time_at(1, frame_time, duration);
+  const FrameScene scene(geometry_, open, close);
+  const double support = 2.0 * filter_.radius();
+
+  Image image(width, height);
+  const int tiles_x = (width + tile_size - 1) / tile_size;
+  const int tiles_y = (height + tile_size - 1) / tile_size;
+  std::atomic<std::uint64_t> traced{0};
+
+  tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
+    enable_flush_denormals();
+    std::vector<SamplePoint> points(packet_size * spp);
+    std::uint64_t tile_samples = 0;
+    const int tx0 = (tile % tiles_x) * tile_size, ty0 = (tile / tiles_x) * tile_size;
+    for (int by = ty0; by < std::min(ty0 + tile_size, height); by += packet_side) {
+      for (int bx = tx0; bx < std::min(tx0 + tile_size, width); bx += packet_side) {
+        std::size_t placed[packet_size] = {};
+        // Sums in double: at reference sample counts (65,536 spp) float sums drift by 1e-3.
+        double sum[packet_size][3] = {};
+        double weight[packet_size] = {};
+        for (int lane = 0; lane < packet_size; ++lane) {
+          const int px = bx + lane % packet_side, py = by + lane / packet_side;
+          if (px >= width || py >= height) continue;
+          placed[lane] = pattern_.generate(pixel_key(settings_.seed, frame, px, py),
+                                           {points.data() + lane * spp, spp});
+        }
+        for (std::size_t k = 0; k < spp; ++k) {
+          alignas(64) int valid[packet_size];
+          alignas(64) RTCRayHit16 rays;
+          double dx[packet_size], dy[packet_size], tau[packet_size];
+          for (int lane = 0; lane < packet_size; ++lane) {
+            valid[lane] = k < placed[lane] ? -1 : 0;
+            rays.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+            rays.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+            if (!valid[lane]) continue;
+            const SamplePoint& p = points[lane * spp + k];
+            dx[lane] = (p.x - 0.5) * support;
+            dy[lane] = (p.y - 0.5) * support;
+            tau[lane] = shutter.instantaneous() ? 0.0 : p.t;
+            const double fx = bx + lane % packet_side + 0.5 + dx[lane];
+            const double fy = by + lane / packet_side + 0.5 + dy[lane];
+            const Ray ray = camera_.ray(fx, fy, shutter.time_at(tau[lane], frame_time, duration));
+            rays.ray.org_x[lane] = static_cast<float>(ray.origin.x);
+            rays.ray.org_y[lane] = static_cast<float>(ray.origin.y);
+            rays.ray.org_z[lane] = static_cast<float>(ray.origin.z);
+            rays.ray.dir_x[lane] = static_cast<float>(ray.direction.x);
+            rays.ray.dir_y[lane] = static_cast<float>(ray.direction.y);
+            rays.ray.dir_z[lane] = static_cast<float>(ray.direction.z);
+            rays.ray.tnear[lane] = 0.0f;
+            rays.ray.tfar[lane] = std::numeric_limits<float>::infinity();
+            rays.ray.time[lane] = static_cast<float>(tau[lane]);
+            rays.ray.mask[lane] = ~0u;
+            rays.ray.flags[lane] = 0;
+            rays.ray.id[lane] = static_cast<unsigned>(lane);
+            ++tile_samples;
+          }
+          scene.intersect(valid, rays);
+          for (int lane = 0; lane < packet_size; ++lane) {
+            if (!valid[lane]) continue;
+            const double w = filter_.weight(dx[lane], dy[lane]);
+            const Color c = scene.shade(rays, lane).color;
+            sum[lane][0] += w * c.r;
+            sum[lane][1] += w * c.g;
+            sum[lane][2] += w * c.b;
+            weight[lane] += w;
+          }
+        }
+        for (int lane = 0; lane < packet_size; ++lane) {
+          const int px = bx + lane % packet_side, py = by + lane / packet_side;
+          if (px >= width || py >= height) continue;
+          if (weight[lane] > 0) {
+            const double inv = 1.0 / weight[lane];
+            image.at(px, py) = {static_cast<float>(sum[lane][0] * inv),
+                                static_cast<float>(sum[lane][1] * inv),
+                                static_cast<float>(sum[lane][2] * inv)};
+          } else {
+            image.at(px, py) = geometry_.scene().background;
+          }
+        }
+      }
+    }
+    traced.fetch_add(tile_samples, std::memory_order_relaxed);
+  });
+
+  if (stats) {
+    stats->samples = traced.load();
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return image;
+}
+
+}  // namespace shutter

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <vector>
+
+#include "render/sample_value.h"
+#include "render/scene_geometry.h"
+
+namespace shutter {
+
+// The scene as Embree sees it during one frame's shutter interval [open, close] (seconds):
+// ray time 0 is the opening, 1 the closing. Wheels turn by instance motion blur with
+// quaternion steps, fences translate with two matrix steps (exact for their linear motion).
+// Building one takes well under a millisecond, so every frame gets its own.
+class FrameScene {
+ public:
+  FrameScene(const SceneGeometry& geometry, double open, double close);
+  ~FrameScene();
+  FrameScene(const FrameScene&) = delete;
+  FrameScene& operator=(const FrameScene&) = delete;
+
+  RTCScene get() const { return scene_; }
+  // Intersects a packet of 16 rays; `valid` holds -1 for active lanes, 0 for the others.
+  void intersect(const int* valid, RTCRayHit16& rays) const;
+  // The value of lane `lane` after intersect().
+  SampleValue shade(const RTCRayHit16& rays, int lane) const;
+
+  // Motion steps Embree interpolates for wheel `index` in this frame.
+  int wheel_time_steps(std::size_t index) const { return wheel_steps_[index]; }
+
+ private:
+  void add_wheel(std::size_t index, double open, double close);
+  void add_fence(std::size_t index, double open, double close);
+  unsigned attach(RTCGeometry geometry, std::size_t part);
+
+  const SceneGeometry& geometry_;
+  const std::vector<Part>& parts_;
+  Color background_;
+  RTCScene scene_;
+  std::vector<std::size_t> part_of_geometry_;  // indexed by top-level geomID
+  std::vector<int> wheel_steps_;
+};
+
+}  // namespace shutter

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/color.h"
+
+namespace shutter {
+
+// What one sample sees: its colour, plus what the adaptive refiner compares between samples
+// (DESIGN §3). object is 0 for the background.
+struct SampleValue {
+  Color color;
+  std::uint32_t object = 0;
+  std::uint32_t signature = 0;   // spoke index, picket index or checker parity
+  std::uint32_t trace_hash = 0;  // object and signature combined
+};
+
+}  // namespace shutter

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "sampling/sample_point.h"
+
+namespace shutter {
+
+// What a pattern can do, so the renderer and the refiner can decide without knowing which
+// pattern runs.
+struct PatternTraits {
+  bool progressive = false;  // every prefix of a set is itself a well-spread set
+  bool needs_count = false;  // the set depends on n (asking for more points changes all of them)
+  bool can_fail = false;     // may place fewer points than asked for
+};
+
+// A sampling pattern: n points in [0,1)^dims for one pixel of one frame, from that pixel's key
+// (core/hash.h pixel_key). Implementations are immutable and safe to share across threads.
+class Pattern {
+ public:
+  virtual ~Pattern() = default;
+
+  virtual std::string name() const = 0;
+  virtual int dimensions() const = 0;  // 2 or 3
+  virtual PatternTraits traits() const = 0;
+
+  // Fills `out` with out.size() points and returns how many were placed: out.size() except
+  // for patterns that can fail, which leave the rest of `out` untouched.
+  virtual std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const = 0;
+};
+
+}  // namespace shutter
