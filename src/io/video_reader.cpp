@@ -31,16 +31,14 @@ struct VideoReader::State {
 
   Rgb8Image convert() {
     Rgb8Image out(frame->width, frame->height);
-    if (frame->format == AV_PIX_FMT_GBRP) {
+    if (frame->format == AV_PIX_FMT_BGR0) {  // lossless RGB: repack, never filter
       for (int y = 0; y < out.height; ++y) {
-        const std::uint8_t* g = frame->data[0] + y * frame->linesize[0];
-        const std::uint8_t* b = frame->data[1] + y * frame->linesize[1];
-        const std::uint8_t* r = frame->data[2] + y * frame->linesize[2];
+        const std::uint8_t* in = frame->data[0] + y * frame->linesize[0];
         std::uint8_t* o = out.row(y);
         for (int x = 0; x < out.width; ++x) {
-          o[3 * x] = r[x];
-          o[3 * x + 1] = g[x];
-          o[3 * x + 2] = b[x];
+          o[3 * x] = in[4 * x + 2];
+          o[3 * x + 1] = in[4 * x + 1];
+          o[3 * x + 2] = in[4 * x];
         }
       }
       return out;

@@ -14,7 +14,7 @@ struct DecodedFrame {
 };
 
 // Decodes the best video stream of a file with libavformat and libavcodec into 8-bit sRGB
-// frames, one at a time. FFV1 planar RGB comes back exactly as written; YUV is converted with
+// frames, one at a time. FFV1 RGB comes back exactly as written; YUV is converted with
 // the BT.709 matrix the encoder tags.
 class VideoReader {
  public:

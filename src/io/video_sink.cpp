@@ -86,7 +86,7 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
     av_opt_set(s.encoder->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
     av_opt_set(s.encoder->priv_data, "preset", "medium", 0);
   } else {
-    s.encoder->pix_fmt = AV_PIX_FMT_GBRP;
+    s.encoder->pix_fmt = AV_PIX_FMT_BGR0;  // FFV1's 8-bit RGB: coded losslessly with its RCT
     s.encoder->level = 3;
   }
   if (s.format->oformat->flags & AVFMT_GLOBALHEADER) {
@@ -137,16 +137,14 @@ void VideoSink::write(std::int64_t frame, const Image& image) {
     const int stride[1] = {3 * rgb.width};
     sws_scale(s.scaler, src, stride, 0, rgb.height, s.frame->data, s.frame->linesize);
   } else {
-    // GBRP planes: 0 = green, 1 = blue, 2 = red.
     for (int y = 0; y < rgb.height; ++y) {
       const std::uint8_t* in = rgb.row(y);
-      std::uint8_t* g = s.frame->data[0] + y * s.frame->linesize[0];
-      std::uint8_t* b = s.frame->data[1] + y * s.frame->linesize[1];
-      std::uint8_t* r = s.frame->data[2] + y * s.frame->linesize[2];
+      std::uint8_t* out = s.frame->data[0] + y * s.frame->linesize[0];
       for (int x = 0; x < rgb.width; ++x) {
-        r[x] = in[3 * x];
-        g[x] = in[3 * x + 1];
-        b[x] = in[3 * x + 2];
+        out[4 * x] = in[3 * x + 2];
+        out[4 * x + 1] = in[3 * x + 1];
+        out[4 * x + 2] = in[3 * x];
+        out[4 * x + 3] = 0;
       }
     }
   }

@@ -9,7 +9,7 @@ namespace shutter {
 
 enum class VideoCodec {
   H264,  // .mp4: libx264, yuv420p (BT.709, limited range), quality set by CRF
-  Ffv1,  // .mkv: lossless, planar 8-bit RGB, so frames decode to exactly what was written
+  Ffv1,  // .mkv: lossless 8-bit RGB, so frames decode to exactly what was written
 };
 
 struct VideoSettings {

@@ -1,0 +1,58 @@
+#include "test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cstdio>
+#include <stdexcept>
+
+namespace shutter::testing {
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  path_ = std::filesystem::temp_directory_path() /
+          ("shutter-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+CommandResult run_shutter(const std::string& arguments) {
+  const std::string command = std::string(SHUTTER_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run " + command);
+  CommandResult result;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+Scene wheel_scene(double speed, int width, int height) {
+  Scene scene;
+  scene.source = "test-wheel";
+  scene.camera.width = width;
+  scene.camera.height = height;
+  scene.camera.projection = OrthographicProjection{.height = 2.4};
+  scene.animation = {.fps = 24, .frames = 8};
+  scene.background = {0, 0, 0};
+  WheelDesc wheel;
+  wheel.spoke_width = 0.08;
+  wheel.spoke_color = {1, 1, 1};
+  wheel.rim_color = {1, 1, 1};
+  wheel.hub_color = {1, 1, 1};
+  wheel.speed_start = wheel.speed_end = speed;
+  wheel.duration = scene.animation.frames / scene.animation.fps;
+  scene.wheels.push_back(wheel);
+  return scene;
+}
+
+}  // namespace shutter::testing
