@@ -15,6 +15,7 @@ int run_cli(int argc, char** argv) {
   add_render_command(app, action);
   add_encode_command(app, action);
   add_montage_command(app, action);
+  add_samples_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,6 +6,7 @@
 
 #include "anim/sequence_renderer.h"
 #include "app/commands.h"
+#include "app/pattern_options.h"
 #include "app/progress_line.h"
 #include "core/error.h"
 #include "io/make_sink.h"
@@ -25,7 +26,7 @@ struct RenderOptions {
   std::string frames;
   std::string resolution;
   int spp = 16;
-  std::string pattern = "jittered";
+  PatternSpec pattern;
   std::optional<double> shutter_angle;
   std::uint64_t seed = 0;
   int threads = 0;
@@ -62,7 +63,7 @@ void run_render(const RenderOptions& o) {
   settings.seed = o.seed;
   settings.shutter = Shutter::from_angle(o.shutter_angle.value_or(scene.animation.shutter_angle));
   const FrameRange range = parse_frame_range(o.frames, scene.animation.frames);
-  const auto pattern = make_pattern({.name = o.pattern, .dims = 3});
+  const auto pattern = make_pattern(o.pattern);
   const BoxFilter filter;
 
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
@@ -120,8 +121,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--frames", o->frames, "Frames A-B or A (default: all)");
   cmd->add_option("--resolution", o->resolution, "WxH (default: the scene's)");
   cmd->add_option("--spp", o->spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
-  cmd->add_option("--pattern", o->pattern, "Sampling pattern")
-      ->check(CLI::IsMember(pattern_names()));
+  add_pattern_options(*cmd, o->pattern);
   cmd->add_option("--shutter-angle", o->shutter_angle,
                   "Shutter angle in degrees, 0 = instantaneous (default: the scene's)")
       ->check(CLI::Range(0.0, 360.0));

@@ -1,0 +1,25 @@
+#include "sampling/randomization.h"
+
+#include "core/pcg32.h"
+
+namespace shutter {
+
+namespace {
+double wrap(double v) {
+  v -= static_cast<double>(static_cast<long long>(v));
+  return v >= 1.0 ? 0.0 : v;  // v + shift may round to exactly 1
+}
+}  // namespace
+
+void toroidal_shift(std::uint64_t key, int dims, std::span<SamplePoint> points) {
+  Pcg32 rng(key, 0x5eed);
+  const double sx = rng.next_double(), sy = rng.next_double();
+  const double st = dims == 3 ? rng.next_double() : 0.0;
+  for (SamplePoint& p : points) {
+    p.x = wrap(p.x + sx);
+    p.y = wrap(p.y + sy);
+    p.t = wrap(p.t + st);
+  }
+}
+
+}  // namespace shutter

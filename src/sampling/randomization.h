@@ -1,0 +1,20 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "sampling/sample_point.h"
+
+namespace shutter {
+
+// How a deterministic construction is made different in every pixel (DESIGN §2).
+enum class Randomization {
+  None,         // the construction itself: for tests and pictures of the raw set
+  ToroidalShift,  // Cranley–Patterson: add one random vector per pixel, modulo 1
+};
+
+// Adds a random vector derived from key to every point, wrapping around the unit torus. It
+// keeps a set's spacing and its spectrum but not its alignment to elementary intervals.
+void toroidal_shift(std::uint64_t key, int dims, std::span<SamplePoint> points);
+
+}  // namespace shutter

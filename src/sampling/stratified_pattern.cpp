@@ -1,0 +1,29 @@
+#include "sampling/stratified_pattern.h"
+
+#include "core/pcg32.h"
+#include "sampling/strata.h"
+
+namespace shutter {
+
+std::size_t StratifiedPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
+  const Strata s = balanced_strata(out.size(), dims_);
+  Pcg32 rng(key);
+  auto coordinate = [&](std::size_t cell, std::size_t cells) {
+    const double offset = extent_ > 0 ? (rng.next_double() - 0.5) * extent_ : 0.0;
+    return (static_cast<double>(cell) + 0.5 + offset) / static_cast<double>(cells);
+  };
+  std::size_t i = 0;
+  for (std::size_t it = 0; it < s.nt; ++it) {
+    for (std::size_t iy = 0; iy < s.ny; ++iy) {
+      for (std::size_t ix = 0; ix < s.nx; ++ix) {
+        SamplePoint& p = out[i++];
+        p.x = coordinate(ix, s.nx);
+        p.y = coordinate(iy, s.ny);
+        p.t = dims_ == 3 ? coordinate(it, s.nt) : 0.0;
+      }
+    }
+  }
+  return out.size();
+}
+
+}  // namespace shutter

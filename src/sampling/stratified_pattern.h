@@ -1,0 +1,34 @@
+#pragma once
+
+#include "sampling/pattern.h"
+
+namespace shutter {
+
+// One point in each cell of an nx × ny (× nt) grid covering the domain (strata.h picks the
+// grid), displaced from the cell centre by up to ±extent/2 of the cell in every axis. Three of
+// the lecture's methods are this one construction:
+//   regular        extent 0: cell centres, the same in every pixel, so it keeps the
+//                  interference (moiré, strobing) it is known for;
+//   semi-jittered  0 < extent < 1: jitter in strata that do not cover the domain, so clusters
+//                  are impossible but a regular residue remains;
+//   jittered       extent 1: the strata cover the domain.
+// In 3D, space and shutter time are stratified jointly: the K×K×K case of DESIGN §2.
+class StratifiedPattern final : public Pattern {
+ public:
+  StratifiedPattern(std::string name, int dims, double extent)
+      : name_(std::move(name)), dims_(dims), extent_(extent) {}
+
+  std::string name() const override { return name_; }
+  int dimensions() const override { return dims_; }
+  PatternTraits traits() const override { return {.needs_count = true}; }
+  std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
+
+  double extent() const { return extent_; }
+
+ private:
+  std::string name_;
+  int dims_;
+  double extent_;
+};
+
+}  // namespace shutter
