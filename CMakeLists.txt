@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SHUTTER_BUILD_TESTS "Build the unit tests" ON)
+option(SHUTTER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
@@ -23,6 +24,10 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavuti
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 add_subdirectory(src)
+
+if(SHUTTER_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(SHUTTER_BUILD_TESTS)
   enable_testing()

@@ -33,10 +33,13 @@ Image render(const Scene& scene, double shutter_angle, int spp, std::int64_t fra
 // At F/k revolutions per second the wheel turns exactly one spoke spacing while a 360° shutter
 // is open, so every point of the spoke annulus is covered for the fraction of the time that the
 // spokes cover its circle. The pixel's value is that fraction averaged over the pixel square.
+// The spokes sweep ~7.5 pixel widths per exposure, so even jittered samples converge slowly:
+// at 16384 spp single renders miss by up to 1.6e-3, and the mean of 8 seeds is within 6.5e-4
+// of the reference (no bias), so the bound is 3e-3.
 TEST(MotionBlur, OpenShutterConvergesToTheTimeAveragedCoverage) {
   const Scene scene = testing::wheel_scene(24.0 / 8, 64, 36);
   const WheelDesc& w = scene.wheels[0];
-  const Image image = render(scene, 360, 4096);
+  const Image image = render(scene, 360, 16384);
 
   const double pixel = 2.4 / 36, left = -0.5 * 64 * pixel, top = 1.2;
   for (auto [px, py] : {std::pair{39, 17}, std::pair{24, 12}, std::pair{36, 9}}) {

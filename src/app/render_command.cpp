@@ -50,6 +50,11 @@ nlohmann::json frame_json(const FrameRecord& r) {
           {"samples", r.render.samples},
           {"render_seconds", r.render.seconds},
           {"write_seconds", r.write_seconds},
+          {"build_seconds", r.render.build_seconds},
+          {"tile_thread_seconds", r.render.tile_seconds},
+          {"pattern_thread_seconds", r.render.pattern_seconds},
+          {"pattern_share", r.render.tile_seconds > 0 ? r.render.pattern_seconds / r.render.tile_seconds : 0},
+          {"short_pixels", r.render.short_pixels},
           {"samples_per_second", r.render.seconds > 0 ? r.render.samples / r.render.seconds : 0}};
 }
 
@@ -80,11 +85,13 @@ void run_render(const RenderOptions& o) {
   nlohmann::json frames = nlohmann::json::array();
   ProgressLine progress(o.quiet, range.count());
   std::uint64_t samples = 0;
-  double seconds = 0;
+  double seconds = 0, tile_seconds = 0, pattern_seconds = 0;
   render_sequence(renderer, range, *sink, [&](const FrameRecord& r) {
     progress.update(r);
     samples += r.render.samples;
     seconds += r.render.seconds;
+    tile_seconds += r.render.tile_seconds;
+    pattern_seconds += r.render.pattern_seconds;
     frames.push_back(frame_json(r));
   });
 
@@ -104,6 +111,7 @@ void run_render(const RenderOptions& o) {
          {{"frames", range.count()},
           {"samples", samples},
           {"render_seconds", seconds},
+          {"pattern_share", tile_seconds > 0 ? pattern_seconds / tile_seconds : 0},
           {"samples_per_second", seconds > 0 ? samples / seconds : 0}}}};
     write_text_file(o.stats, stats.dump(2) + "\n");
   }

@@ -25,12 +25,9 @@ class Pcg32 {
     return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
   }
 
-  // Uniform in [0, 1): 53 random bits, so the result is never rounded up to 1.
-  constexpr double next_double() {
-    std::uint64_t hi = next_u32();
-    std::uint64_t lo = next_u32();
-    return static_cast<double>(((hi << 32) | lo) >> 11) * 0x1.0p-53;
-  }
+  // Uniform in [0, 1) at a resolution of 2^-32: far finer than any pixel or shutter needs,
+  // exact in a double, never 1, and one generator step per value.
+  constexpr double next_double() { return next_u32() * 0x1.0p-32; }
 
   // Uniform in [0, bound) without modulo bias (Lemire's method).
   constexpr std::uint32_t next_below(std::uint32_t bound) {

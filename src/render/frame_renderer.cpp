@@ -38,17 +38,25 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const double open = shutter.time_at(0, frame_time, duration);
   const double close = shutter.time_at(1, frame_time, duration);
   const FrameScene scene(geometry_, open, close);
+  const auto built = std::chrono::steady_clock::now();
   const double support = 2.0 * filter_.radius();
 
   Image image(width, height);
   const int tiles_x = (width + tile_size - 1) / tile_size;
   const int tiles_y = (height + tile_size - 1) / tile_size;
-  std::atomic<std::uint64_t> traced{0};
+  std::atomic<std::uint64_t> traced{0}, short_pixels{0};
+  std::atomic<std::int64_t> tile_nanoseconds{0}, pattern_nanoseconds{0};
+  using Clock = std::chrono::steady_clock;
+  auto nanoseconds = [](Clock::duration d) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(d).count();
+  };
 
   tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
+    const auto tile_start = Clock::now();
     enable_flush_denormals();
     std::vector<SamplePoint> points(packet_size * spp);
-    std::uint64_t tile_samples = 0;
+    std::uint64_t tile_samples = 0, tile_short = 0;
+    Clock::duration tile_pattern{};
     const int tx0 = (tile % tiles_x) * tile_size, ty0 = (tile / tiles_x) * tile_size;
     for (int by = ty0; by < std::min(ty0 + tile_size, height); by += packet_side) {
       for (int bx = tx0; bx < std::min(tx0 + tile_size, width); bx += packet_side) {
@@ -56,12 +64,15 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
         // Sums in double: at reference sample counts (65,536 spp) float sums drift by 1e-3.
         double sum[packet_size][3] = {};
         double weight[packet_size] = {};
+        const auto pattern_start = Clock::now();
         for (int lane = 0; lane < packet_size; ++lane) {
           const int px = bx + lane % packet_side, py = by + lane / packet_side;
           if (px >= width || py >= height) continue;
           placed[lane] = pattern_.generate(pixel_key(settings_.seed, frame, px, py),
                                            {points.data() + lane * spp, spp});
+          tile_short += placed[lane] < spp;
         }
+        tile_pattern += Clock::now() - pattern_start;
         for (std::size_t k = 0; k < spp; ++k) {
           alignas(64) int valid[packet_size];
           alignas(64) RTCRayHit16 rays;
@@ -118,11 +129,18 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
       }
     }
     traced.fetch_add(tile_samples, std::memory_order_relaxed);
+    short_pixels.fetch_add(tile_short, std::memory_order_relaxed);
+    pattern_nanoseconds.fetch_add(nanoseconds(tile_pattern), std::memory_order_relaxed);
+    tile_nanoseconds.fetch_add(nanoseconds(Clock::now() - tile_start), std::memory_order_relaxed);
   });
 
   if (stats) {
     stats->samples = traced.load();
-    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->short_pixels = short_pixels.load();
+    stats->seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    stats->build_seconds = std::chrono::duration<double>(built - start).count();
+    stats->tile_seconds = tile_nanoseconds.load() * 1e-9;
+    stats->pattern_seconds = pattern_nanoseconds.load() * 1e-9;
   }
   return image;
 }

@@ -20,8 +20,12 @@ struct RenderSettings {
 };
 
 struct FrameStats {
-  std::uint64_t samples = 0;  // rays traced
-  double seconds = 0;         // wall time, scene build included
+  std::uint64_t samples = 0;      // rays traced
+  double seconds = 0;             // wall time, scene build included
+  double build_seconds = 0;       // the frame's Embree scene
+  double tile_seconds = 0;        // thread time in tiles, summed over threads
+  double pattern_seconds = 0;     // of which generating pattern points
+  std::uint64_t short_pixels = 0;  // pixels whose pattern placed fewer points than asked
 };
 
 // The `pattern` integrator of DESIGN §4: each pixel takes n points of the pattern, keyed by

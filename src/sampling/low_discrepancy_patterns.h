@@ -1,72 +1,49 @@
 #pragma once
 
+#include <functional>
+#include <memory>
+
 #include "sampling/pattern.h"
+#include "sampling/precomputed_sets.h"
 #include "sampling/randomization.h"
 
 namespace shutter {
 
-// The lecture's deterministic constructions, each decorrelated between pixels by a toroidal
-// (Cranley–Patterson) shift unless asked for the raw set.
-
-// Hammersley: (i/N, g₂(i)) and in 3D (i/N, g₂(i), g₃(i)). Excellent discrepancy, but the set
-// depends on N, so it cannot be refined by adding points.
-class HammersleyPattern final : public Pattern {
+// The lecture's deterministic constructions. Their raw n-point set is the same in every pixel,
+// so it is built once per n and only randomised per pixel: by a toroidal (Cranley–Patterson)
+// shift, or, for Sobol', by Owen scrambling, which keeps the net structure a shift breaks.
+//   hammersley              (i/N, g₂(i)), 3D (i/N, g₂(i), g₃(i)); needs N up front
+//   halton                  (g₂(i), g₃(i)), 3D adds g₅(i); progressive
+//   larcher-pillichshammer  (i/N, LP₂(i)), 3D adds g₃(i); LP₂ is g₂ with XOR for addition
+//   sobol                   the first three Sobol' dimensions (Joe–Kuo); progressive
+class ConstructedPattern final : public Pattern {
  public:
-  HammersleyPattern(int dims, Randomization r) : dims_(dims), randomization_(r) {}
-  std::string name() const override { return "hammersley"; }
+  // Writes the raw first out.size() points of the construction.
+  using Construction = std::function<void(std::span<SamplePoint>)>;
+  enum class Scrambling { ToroidalShift, Owen };
+
+  ConstructedPattern(std::string name, int dims, PatternTraits traits, Construction construction,
+                     Scrambling scrambling, Randomization randomization);
+
+  std::string name() const override { return name_; }
   int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.needs_count = true}; }
+  PatternTraits traits() const override { return traits_; }
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
  private:
+  std::string name_;
   int dims_;
+  PatternTraits traits_;
+  Scrambling scrambling_;
   Randomization randomization_;
+  PrecomputedSets raw_;
+  PrecomputedSets reversed_;  // the raw set's bits reversed, built only when Owen-scrambling
 };
 
-// Halton: (g₂(n), g₃(n)) and in 3D (g₂, g₃, g₅). A sequence: every prefix is well spread.
-class HaltonPattern final : public Pattern {
- public:
-  HaltonPattern(int dims, Randomization r) : dims_(dims), randomization_(r) {}
-  std::string name() const override { return "halton"; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.progressive = true}; }
-  std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
-
- private:
-  int dims_;
-  Randomization randomization_;
-};
-
-// Larcher–Pillichshammer: (i/N, LP₂(i)), the XOR variant of g₂, and in 3D (i/N, LP₂(i), g₃(i)).
-// For N = 2^m its 2D set is a (0, m, 2)-net with lower discrepancy than Hammersley's.
-class LarcherPillichshammerPattern final : public Pattern {
- public:
-  LarcherPillichshammerPattern(int dims, Randomization r) : dims_(dims), randomization_(r) {}
-  std::string name() const override { return "larcher-pillichshammer"; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.needs_count = true}; }
-  std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
-
- private:
-  int dims_;
-  Randomization randomization_;
-};
-
-// Sobol' (the first three dimensions, Joe–Kuo direction numbers), Owen-scrambled per pixel
-// with Laine–Karras style hashing (Burley 2020): the baseline of production renderers. Owen
-// scrambling keeps the net structure that a toroidal shift would break.
-class SobolPattern final : public Pattern {
- public:
-  SobolPattern(int dims, Randomization r) : dims_(dims), randomization_(r) {}
-  std::string name() const override { return "sobol"; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.progressive = true}; }
-  std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
-
- private:
-  int dims_;
-  Randomization randomization_;
-};
+std::unique_ptr<Pattern> make_hammersley(int dims, Randomization r);
+std::unique_ptr<Pattern> make_halton(int dims, Randomization r);
+std::unique_ptr<Pattern> make_larcher_pillichshammer(int dims, Randomization r);
+std::unique_ptr<Pattern> make_sobol(int dims, Randomization r);
 
 // The raw (unscrambled) Sobol' bits of index i in dimension 0, 1 or 2.
 std::uint32_t sobol_bits(std::uint32_t i, int dimension);

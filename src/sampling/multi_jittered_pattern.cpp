@@ -29,7 +29,7 @@ std::size_t MultiJitteredPattern::generate(std::uint64_t key, std::span<SamplePo
     }
   }
   if (dims_ == 3) {
-    std::vector<std::uint32_t> scratch;
+    thread_local std::vector<std::uint32_t> scratch;  // no allocation per pixel
     shuffled_strata(rng, scratch, out.size(), &out.data()->t, sizeof(SamplePoint) / sizeof(double));
   } else {
     for (SamplePoint& p : out) p.t = 0;

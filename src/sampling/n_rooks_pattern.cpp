@@ -6,7 +6,7 @@ namespace shutter {
 
 std::size_t NRooksPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
   Pcg32 rng(key);
-  std::vector<std::uint32_t> scratch;
+  thread_local std::vector<std::uint32_t> scratch;  // no allocation per pixel
   const std::size_t stride = sizeof(SamplePoint) / sizeof(double);
   shuffled_strata(rng, scratch, out.size(), &out.data()->x, stride);
   shuffled_strata(rng, scratch, out.size(), &out.data()->y, stride);

@@ -51,10 +51,10 @@ std::unique_ptr<Pattern> make_base(const PatternSpec& spec, int dims) {
     }
     return std::make_unique<BestCandidatePattern>(dims, spec.best_candidate_quality, r);
   }
-  if (n == "hammersley") return std::make_unique<HammersleyPattern>(dims, r);
-  if (n == "halton") return std::make_unique<HaltonPattern>(dims, r);
-  if (n == "larcher-pillichshammer") return std::make_unique<LarcherPillichshammerPattern>(dims, r);
-  if (n == "sobol") return std::make_unique<SobolPattern>(dims, r);
+  if (n == "hammersley") return make_hammersley(dims, r);
+  if (n == "halton") return make_halton(dims, r);
+  if (n == "larcher-pillichshammer") return make_larcher_pillichshammer(dims, r);
+  if (n == "sobol") return make_sobol(dims, r);
   std::string choices;
   for (const auto& name : pattern_names()) choices += (choices.empty() ? "" : ", ") + name;
   throw InputError("unknown pattern '" + n + "' (choose one of: " + choices + ")");

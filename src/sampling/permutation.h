@@ -22,9 +22,8 @@ inline void random_permutation(Pcg32& rng, std::vector<std::uint32_t>& out, std:
 inline void shuffled_strata(Pcg32& rng, std::vector<std::uint32_t>& scratch, std::size_t n,
                             double* out, std::size_t stride) {
   random_permutation(rng, scratch, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i * stride] = (scratch[i] + rng.next_double()) / static_cast<double>(n);
-  }
+  const double inverse = 1.0 / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) out[i * stride] = (scratch[i] + rng.next_double()) * inverse;
 }
 
 }  // namespace shutter

@@ -7,12 +7,12 @@ namespace shutter {
 // The lecture's g_b(n): the digits of n in base b mirrored about the radix point.
 double radical_inverse(unsigned base, std::uint64_t n);
 
+// Byte swap (one instruction) then the bits within each byte.
 constexpr std::uint32_t reverse_bits(std::uint32_t x) {
+  x = __builtin_bswap32(x);
   x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
   x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
-  x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-  return (x >> 16) | (x << 16);
+  return ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
 }
 
 // Larcher–Pillichshammer: g_2 with XOR in place of addition. Output digit k is the XOR of input

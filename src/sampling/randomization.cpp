@@ -5,9 +5,11 @@
 namespace shutter {
 
 namespace {
+// Truncation rather than a comparison: the sum exceeds 1 half the time, and a branch on it
+// would be mispredicted as often. A sum that rounds to exactly 1 wraps to 0.
 double wrap(double v) {
   v -= static_cast<double>(static_cast<long long>(v));
-  return v >= 1.0 ? 0.0 : v;  // v + shift may round to exactly 1
+  return v >= 1.0 ? 0.0 : v;
 }
 }  // namespace
 

@@ -5,8 +5,9 @@
 
 namespace shutter {
 
-Strata balanced_strata(std::size_t n, int dims) {
-  if (n <= 1) return {};
+namespace {
+
+Strata search_strata(std::size_t n, int dims) {
   Strata best{n, 1, 1};
   // Lexicographic score: smaller spread first, then prefer square space, then more space.
   auto score = [](const Strata& s) {
@@ -33,6 +34,22 @@ Strata balanced_strata(std::size_t n, int dims) {
     }
   }
   return best;
+}
+
+}  // namespace
+
+Strata balanced_strata(std::size_t n, int dims) {
+  if (n <= 1) return {};
+  // Patterns ask for the same count pixel after pixel: remember the last answer per thread.
+  thread_local std::size_t last_n = 0;
+  thread_local int last_dims = 0;
+  thread_local Strata last;
+  if (n != last_n || dims != last_dims) {
+    last = search_strata(n, dims);
+    last_n = n;
+    last_dims = dims;
+  }
+  return last;
 }
 
 }  // namespace shutter

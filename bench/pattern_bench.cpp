@@ -1,0 +1,62 @@
+// Points per second of every pattern in 3D at n = 16, 64 and 256, as the renderer calls them
+// (one pixel key after another). Best candidate and Poisson disk are also measured designing a
+// set from scratch, which the renderer does once per size and then reuses.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "core/hash.h"
+#include "sampling/pattern_factory.h"
+#include "sampling/point_set_designs.h"
+
+namespace {
+
+using namespace shutter;
+
+void per_pixel(benchmark::State& state, const std::string& name, bool padded) {
+  const auto pattern = make_pattern({.name = name, .dims = 3, .padded = padded});
+  std::vector<SamplePoint> points(static_cast<std::size_t>(state.range(0)));
+  pattern->generate(0, points);  // build any precomputed set outside the timing
+  int pixel = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pattern->generate(pixel_key(1, 0, pixel++, 0), points));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void design_best_candidate(benchmark::State& state) {
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        best_candidate_sequence(3, static_cast<std::size_t>(state.range(0)), 10, seed++));
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void design_poisson_disk(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(poisson_disk_dart_throwing(3, n, 0.7, 1, seed++, 1000 + 1000 * n));
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+const bool registered = [] {
+  for (const auto& name : pattern_names()) {
+    benchmark::RegisterBenchmark(("per_pixel/" + name).c_str(), per_pixel, name, false)
+        ->Arg(16)->Arg(64)->Arg(256);
+  }
+  benchmark::RegisterBenchmark("per_pixel/halton+padded", per_pixel, "halton", true)
+      ->Arg(16)->Arg(64)->Arg(256);
+  benchmark::RegisterBenchmark("design/best-candidate", design_best_candidate)
+      ->Arg(16)->Arg(64)->Arg(256);
+  benchmark::RegisterBenchmark("design/poisson-disk", design_poisson_disk)
+      ->Arg(16)->Arg(64)->Arg(256);
+  return true;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();
