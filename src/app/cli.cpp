@@ -16,6 +16,7 @@ int run_cli(int argc, char** argv) {
   add_encode_command(app, action);
   add_montage_command(app, action);
   add_samples_command(app, action);
+  add_convergence_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,5 +12,6 @@ void add_render_command(CLI::App& app, CommandAction& action);
 void add_encode_command(CLI::App& app, CommandAction& action);
 void add_montage_command(CLI::App& app, CommandAction& action);
 void add_samples_command(CLI::App& app, CommandAction& action);
+void add_convergence_command(CLI::App& app, CommandAction& action);
 
 }  // namespace shutter

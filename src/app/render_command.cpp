@@ -28,6 +28,11 @@ struct RenderOptions {
   int spp = 16;
   PatternSpec pattern;
   std::optional<double> shutter_angle;
+  std::optional<double> shutter_open, shutter_close;
+  std::string shutter_shape = "box";
+  double shutter_ramp = 0.25;
+  std::string filter = "box";
+  double filter_radius = 0;
   std::uint64_t seed = 0;
   int threads = 0;
   bool quiet = false;
@@ -58,6 +63,18 @@ nlohmann::json frame_json(const FrameRecord& r) {
           {"samples_per_second", r.render.seconds > 0 ? r.render.samples / r.render.seconds : 0}};
 }
 
+Shutter render_shutter(const RenderOptions& o, const Scene& scene) {
+  const ShutterShape shape = parse_shutter_shape(o.shutter_shape);
+  if (o.shutter_open || o.shutter_close) {
+    if (o.shutter_angle) throw InputError("give --shutter-angle or --shutter-open/--shutter-close");
+    const double open = o.shutter_open.value_or(0), close = o.shutter_close.value_or(open);
+    if (close < open) throw InputError("--shutter-close must not come before --shutter-open");
+    return Shutter(open, close, shape, o.shutter_ramp);
+  }
+  const double angle = o.shutter_angle.value_or(scene.animation.shutter_angle);
+  return Shutter(0, angle / 360, shape, o.shutter_ramp);
+}
+
 void run_render(const RenderOptions& o) {
   const Scene scene = load_scene(o.scene);
   RenderSettings settings;
@@ -66,17 +83,17 @@ void run_render(const RenderOptions& o) {
                            : parse_resolution(o.resolution);
   settings.samples_per_pixel = o.spp;
   settings.seed = o.seed;
-  settings.shutter = Shutter::from_angle(o.shutter_angle.value_or(scene.animation.shutter_angle));
+  settings.shutter = render_shutter(o, scene);
   const FrameRange range = parse_frame_range(o.frames, scene.animation.frames);
   const auto pattern = make_pattern(o.pattern);
-  const BoxFilter filter;
+  const auto filter = make_filter(o.filter, o.filter_radius);
 
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
   EmbreeDevice device;
   const SceneGeometry geometry(device, scene);
-  const FrameRenderer renderer(geometry, *pattern, filter, settings);
+  const FrameRenderer renderer(geometry, *pattern, *filter, settings);
   auto sink = make_sink(o.output, {.width = settings.width,
                                    .height = settings.height,
                                    .fps = scene.animation.fps,
@@ -104,6 +121,9 @@ void run_render(const RenderOptions& o) {
         {"pattern", pattern->name()},
         {"shutter_open", settings.shutter.open()},
         {"shutter_close", settings.shutter.close()},
+        {"shutter_shape", o.shutter_shape},
+        {"filter", filter->name()},
+        {"filter_radius", filter->radius()},
         {"seed", settings.seed},
         {"threads", threads},
         {"frames", frames},
@@ -133,6 +153,23 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shutter-angle", o->shutter_angle,
                   "Shutter angle in degrees, 0 = instantaneous (default: the scene's)")
       ->check(CLI::Range(0.0, 360.0));
+  cmd->add_option("--shutter-open", o->shutter_open,
+                  "When the shutter opens, as a fraction of the frame interval after the frame")
+      ->check(CLI::Range(-4.0, 4.0));
+  cmd->add_option("--shutter-close", o->shutter_close,
+                  "When it closes (may reach beyond the frame interval)")
+      ->check(CLI::Range(-4.0, 4.0));
+  cmd->add_option("--shutter-shape", o->shutter_shape, "Shutter shape")
+      ->check(CLI::IsMember(shutter_shape_names()))
+      ->capture_default_str();
+  cmd->add_option("--shutter-ramp", o->shutter_ramp,
+                  "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
+      ->capture_default_str();
+  cmd->add_option("--filter", o->filter, "Spatial filter")
+      ->check(CLI::IsMember(filter_names()))
+      ->capture_default_str();
+  cmd->add_option("--filter-radius", o->filter_radius,
+                  "Filter radius in pixels (default: box 0.5, tent 1, gaussian 1.5, mitchell 2)");
   cmd->add_option("--seed", o->seed, "Seed of every random choice");
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 1024));

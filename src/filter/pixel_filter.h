@@ -1,29 +1,69 @@
 #pragma once
 
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace shutter {
 
 // The spatial anti-aliasing filter h of DESIGN §1. Each pixel's pattern is mapped onto the
-// filter's support square around the pixel centre (per-pixel supports, so pixels never write
-// to each other and tiles stay independent), and each sample is weighted by h.
+// filter's support square [-r, r]² around the pixel centre (per-pixel supports, so pixels never
+// write to each other and tiles stay independent), and each sample is weighted by h: the
+// lecture's estimate Σ f·h / Σ h. All filters here are separable, h(x, y) = g(x)·g(y).
 class PixelFilter {
  public:
+  explicit PixelFilter(double radius) : radius_(radius) {}
   virtual ~PixelFilter() = default;
-  virtual double radius() const = 0;
-  // h at offset (dx, dy) from the pixel centre, in pixels; 0 beyond the radius.
-  virtual double weight(double dx, double dy) const = 0;
-};
 
-// The unit pixel square (radius 0.5): the lecture's "simple variant", a plain average.
-class BoxFilter final : public PixelFilter {
- public:
-  explicit BoxFilter(double radius = 0.5) : radius_(radius) {}
-  double radius() const override { return radius_; }
-  double weight(double dx, double dy) const override {
-    return (dx >= -radius_ && dx < radius_ && dy >= -radius_ && dy < radius_) ? 1.0 : 0.0;
-  }
+  virtual std::string name() const = 0;
+  double radius() const { return radius_; }
+  // h at offset (dx, dy) from the pixel centre, in pixels; 0 beyond the radius.
+  double weight(double dx, double dy) const { return profile(dx) * profile(dy); }
+  // The 1D profile g, normalised so that it integrates to 1 over [-r, r].
+  virtual double profile(double x) const = 0;
 
  private:
   double radius_;
 };
+
+// The unit pixel square at radius 0.5: the lecture's "simple variant", a plain average.
+class BoxFilter final : public PixelFilter {
+ public:
+  explicit BoxFilter(double radius = 0.5) : PixelFilter(radius) {}
+  std::string name() const override { return "box"; }
+  double profile(double x) const override;
+};
+
+class TentFilter final : public PixelFilter {
+ public:
+  explicit TentFilter(double radius = 1.0) : PixelFilter(radius) {}
+  std::string name() const override { return "tent"; }
+  double profile(double x) const override;
+};
+
+// A Gaussian of standard deviation r/3, shifted down to reach 0 at the radius.
+class GaussianFilter final : public PixelFilter {
+ public:
+  explicit GaussianFilter(double radius = 1.5);
+  std::string name() const override { return "gaussian"; }
+  double profile(double x) const override;
+
+ private:
+  double normalisation_;
+};
+
+// Mitchell–Netravali with B = C = 1/3, its natural support of 2 scaled to the radius. It has
+// negative lobes, so a pixel's weight sum can fall below its sample count.
+class MitchellFilter final : public PixelFilter {
+ public:
+  explicit MitchellFilter(double radius = 2.0) : PixelFilter(radius) {}
+  std::string name() const override { return "mitchell"; }
+  double profile(double x) const override;
+};
+
+const std::vector<std::string>& filter_names();
+// radius <= 0 takes the filter's default. Throws InputError for an unknown name or a radius
+// outside (0, 8].
+std::unique_ptr<PixelFilter> make_filter(const std::string& name, double radius = 0);
 
 }  // namespace shutter

@@ -1,28 +1,54 @@
 #pragma once
 
+#include <string>
+#include <vector>
+
 namespace shutter {
 
 // The temporal filter s of DESIGN §1: when the shutter opens and closes, as fractions of the
-// frame interval after the frame's time (a 180° shutter is open = 0, close = 0.5). open ==
-// close is the instantaneous exposure that strobes. The shutter is a box: every instant it is
-// open counts equally, so a longer shutter blurs and never brightens.
+// frame interval after the frame's time (a 180° shutter is open = 0, close = 0.5; a tent over
+// two frame intervals is open = -0.5, close = 1.5), and how its sensitivity varies while open.
+// open == close is the instantaneous exposure that strobes.
+//
+// The shape is applied by importance mapping: a pattern's t in [0,1) goes through the shape's
+// inverse CDF, so samples keep equal weight, the pattern's stratification in time carries over,
+// and a frame is normalised whatever the shape: a longer shutter blurs and never brightens.
+enum class ShutterShape {
+  Box,        // a mechanical shutter: every open instant counts the same
+  Tent,       // rises linearly to the middle and falls again
+  Gaussian,   // a Gaussian of σ = (close − open)/6, truncated at ±3σ
+  Trapezoid,  // linear opening and closing ramps of `ramp` of the interval each
+};
+
 class Shutter {
  public:
   static Shutter from_angle(double degrees) { return Shutter(0.0, degrees / 360.0); }
-  Shutter(double open, double close) : open_(open), close_(close) {}
+  Shutter(double open, double close, ShutterShape shape = ShutterShape::Box, double ramp = 0.25);
 
   double open() const { return open_; }
   double close() const { return close_; }
+  ShutterShape shape() const { return shape_; }
   bool instantaneous() const { return close_ <= open_; }
+
+  // Where in [0, 1] of the open interval a pattern's t falls after importance mapping.
+  double warp(double tau) const;
+  // The shape's density over [0, 1] of the open interval: integrates to 1.
+  double density(double x) const;
 
   // Absolute time (seconds) of a pattern's t in [0,1) for the frame starting at frame_time.
   double time_at(double tau, double frame_time, double frame_duration) const {
-    return frame_time + (open_ + tau * (close_ - open_)) * frame_duration;
+    return frame_time + (open_ + warp(tau) * (close_ - open_)) * frame_duration;
   }
 
  private:
   double open_;
   double close_;
+  ShutterShape shape_;
+  double ramp_;  // Box is a trapezoid with ramp 0, Tent with ramp 1/2
 };
+
+const std::vector<std::string>& shutter_shape_names();
+// Throws InputError for an unknown name.
+ShutterShape parse_shutter_shape(const std::string& name);
 
 }  // namespace shutter

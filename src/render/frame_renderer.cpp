@@ -76,7 +76,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
         for (std::size_t k = 0; k < spp; ++k) {
           alignas(64) int valid[packet_size];
           alignas(64) RTCRayHit16 rays;
-          double dx[packet_size], dy[packet_size], tau[packet_size];
+          double dx[packet_size], dy[packet_size];
           for (int lane = 0; lane < packet_size; ++lane) {
             valid[lane] = k < placed[lane] ? -1 : 0;
             rays.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
@@ -85,10 +85,12 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
             const SamplePoint& p = points[lane * spp + k];
             dx[lane] = (p.x - 0.5) * support;
             dy[lane] = (p.y - 0.5) * support;
-            tau[lane] = shutter.instantaneous() ? 0.0 : p.t;
+            // Where in the open interval this sample looks, after the shutter's shape: both
+            // the camera (absolute time) and Embree's motion blur (time in [0, 1]) use it.
+            const double warped = shutter.instantaneous() ? 0.0 : shutter.warp(p.t);
             const double fx = bx + lane % packet_side + 0.5 + dx[lane];
             const double fy = by + lane / packet_side + 0.5 + dy[lane];
-            const Ray ray = camera_.ray(fx, fy, shutter.time_at(tau[lane], frame_time, duration));
+            const Ray ray = camera_.ray(fx, fy, open + warped * (close - open));
             rays.ray.org_x[lane] = static_cast<float>(ray.origin.x);
             rays.ray.org_y[lane] = static_cast<float>(ray.origin.y);
             rays.ray.org_z[lane] = static_cast<float>(ray.origin.z);
@@ -97,7 +99,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
             rays.ray.dir_z[lane] = static_cast<float>(ray.direction.z);
             rays.ray.tnear[lane] = 0.0f;
             rays.ray.tfar[lane] = std::numeric_limits<float>::infinity();
-            rays.ray.time[lane] = static_cast<float>(tau[lane]);
+            rays.ray.time[lane] = static_cast<float>(warped);
             rays.ray.mask[lane] = ~0u;
             rays.ray.flags[lane] = 0;
             rays.ray.id[lane] = static_cast<unsigned>(lane);

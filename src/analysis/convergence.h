@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sampling/pattern.h"
+
+namespace shutter {
+
+// Integrands with exactly known integrals over the unit cube, for measuring how fast a
+// pattern's estimate converges.
+enum class TestIntegrand {
+  StaticDisk,  // the indicator of a disk of radius 1/4 at (1/2, 1/2): a static edge
+  MovingDisk,  // the same disk moving from x = 0.3 to 0.7 over t: a moving edge
+};
+
+double evaluate(TestIntegrand f, const SamplePoint& p);
+double exact_integral(TestIntegrand f);  // π/16 for both: the disk never leaves the square
+
+struct ConvergencePoint {
+  std::size_t n;
+  double mse;
+};
+
+struct ConvergenceCurve {
+  std::vector<ConvergencePoint> points;
+  double slope = 0;  // least-squares slope of log MSE against log n
+};
+
+// MSE of the n-point estimate over `trials` independent pixels for n = n_min, 2 n_min, ...,
+// n_max. Deterministic: the pixels' keys are fixed.
+ConvergenceCurve convergence_curve(const Pattern& pattern, TestIntegrand f, std::size_t n_min,
+                                   std::size_t n_max, int trials);
+
+}  // namespace shutter

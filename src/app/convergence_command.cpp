@@ -1,0 +1,77 @@
+#include <cstdio>
+#include <sstream>
+
+#include "analysis/convergence.h"
+#include "app/commands.h"
+#include "app/pattern_options.h"
+#include "io/text_file.h"
+
+namespace shutter {
+
+namespace {
+
+struct ConvergenceOptions {
+  PatternSpec pattern;
+  bool all = false;
+  int trials = 512;
+  std::size_t n_min = 16, n_max = 4096;
+  std::string csv;
+};
+
+// One row per pattern variant and integrand: the fitted slope and the MSE at each n.
+void run_convergence(const ConvergenceOptions& o) {
+  std::vector<PatternSpec> specs;
+  if (o.all) {
+    for (const auto& name : pattern_names()) {
+      PatternSpec s = o.pattern;
+      s.name = name;
+      s.dims = 2;
+      specs.push_back(s);
+      s.dims = 3;
+      specs.push_back(s);
+      s.padded = true;
+      specs.push_back(s);
+    }
+  } else {
+    specs.push_back(o.pattern);
+  }
+  std::ostringstream csv;
+  csv << "pattern,dims,padded,integrand,slope";
+  for (std::size_t n = o.n_min; n <= o.n_max; n *= 2) csv << ",mse_" << n;
+  csv << "\n";
+  std::printf("%-28s %-8s %s\n", "pattern", "edge", "slope");
+  for (const PatternSpec& spec : specs) {
+    const auto pattern = make_pattern(spec);
+    const bool three = pattern->dimensions() == 3;
+    const TestIntegrand f = three ? TestIntegrand::MovingDisk : TestIntegrand::StaticDisk;
+    const auto curve = convergence_curve(*pattern, f, o.n_min, o.n_max, o.trials);
+    const std::string label = pattern->name() + " " + (three ? "3D" : "2D");
+    std::printf("%-28s %-8s %.3f\n", label.c_str(), three ? "moving" : "static", curve.slope);
+    csv << spec.name << "," << pattern->dimensions() << "," << (spec.padded ? 1 : 0) << ","
+        << (three ? "moving_disk" : "static_disk") << "," << curve.slope;
+    for (const auto& p : curve.points) csv << "," << p.mse;
+    csv << "\n";
+  }
+  if (!o.csv.empty()) write_text_file(o.csv, csv.str());
+}
+
+}  // namespace
+
+void add_convergence_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<ConvergenceOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "convergence",
+      "MSE against n for a pattern integrating a disk (2D: static, 3D: moving), with its slope");
+  add_pattern_options(*cmd, o->pattern);
+  cmd->add_option("--dims", o->pattern.dims, "2 (static edge) or 3 (moving edge)")
+      ->check(CLI::IsMember({2, 3}));
+  cmd->add_flag("--all", o->all, "Every pattern in 2D, 3D and padded 3D");
+  cmd->add_option("--trials", o->trials, "Pixels averaged per n")->check(CLI::Range(2, 1 << 20));
+  cmd->add_option("--n-min", o->n_min, "Smallest n")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--n-max", o->n_max, "Largest n (doubling from --n-min)")
+      ->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--csv", o->csv, "Also write the curves as CSV");
+  cmd->callback([&action, o] { action = [o] { run_convergence(*o); }; });
+}
+
+}  // namespace shutter
