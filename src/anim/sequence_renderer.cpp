@@ -4,7 +4,7 @@
 
 namespace shutter {
 
-void render_sequence(const FrameRenderer& renderer, const FrameRange& range, FrameSink& sink,
+void render_sequence(const FrameIntegrator& renderer, const FrameRange& range, FrameSink& sink,
                      const std::function<void(const FrameRecord&)>& observer) {
   for (std::int64_t frame = range.first; frame <= range.last; ++frame) {
     FrameRecord record{.frame = frame, .index = frame - range.first};

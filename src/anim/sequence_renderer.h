@@ -4,7 +4,7 @@
 
 #include "anim/frame_range.h"
 #include "io/frame_sink.h"
-#include "render/frame_renderer.h"
+#include "render/frame_integrator.h"
 
 namespace shutter {
 
@@ -18,7 +18,7 @@ struct FrameRecord {
 // Renders a range of frames in order and streams each to the sink as soon as it is done, so
 // memory holds one frame whatever the length of the sequence. The observer hears of every
 // frame after it is written (progress lines, statistics).
-void render_sequence(const FrameRenderer& renderer, const FrameRange& range, FrameSink& sink,
+void render_sequence(const FrameIntegrator& renderer, const FrameRange& range, FrameSink& sink,
                      const std::function<void(const FrameRecord&)>& observer);
 
 }  // namespace shutter

@@ -17,6 +17,7 @@ int run_cli(int argc, char** argv) {
   add_montage_command(app, action);
   add_samples_command(app, action);
   add_convergence_command(app, action);
+  add_compare_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,6 +26,9 @@ int run_cli(int argc, char** argv) {
   try {
     action();
     return 0;
+  } catch (const CheckFailed& e) {
+    std::cerr << "shutter: " << e.what() << "\n";
+    return 3;
   } catch (const InputError& e) {
     std::cerr << "shutter: " << e.what() << "\n";
     return 2;

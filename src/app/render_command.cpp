@@ -12,6 +12,8 @@
 #include "io/make_sink.h"
 #include "io/text_file.h"
 #include "render/embree_device.h"
+#include "render/exact_renderer.h"
+#include "render/frame_renderer.h"
 #include "render/scene_geometry.h"
 #include "sampling/pattern_factory.h"
 #include "scene/scene_loader.h"
@@ -31,6 +33,8 @@ struct RenderOptions {
   std::optional<double> shutter_open, shutter_close;
   std::string shutter_shape = "box";
   double shutter_ramp = 0.25;
+  std::string integrator = "pattern";
+  double tolerance = 1e-5;
   std::string filter = "box";
   double filter_radius = 0;
   std::uint64_t seed = 0;
@@ -92,8 +96,15 @@ void run_render(const RenderOptions& o) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
   EmbreeDevice device;
-  const SceneGeometry geometry(device, scene);
-  const FrameRenderer renderer(geometry, *pattern, *filter, settings);
+  std::unique_ptr<SceneGeometry> geometry;
+  std::unique_ptr<FrameIntegrator> renderer;
+  if (o.integrator == "exact") {
+    renderer = std::make_unique<ExactRenderer>(scene, settings.width, settings.height,
+                                               settings.shutter, *filter, o.tolerance);
+  } else {
+    geometry = std::make_unique<SceneGeometry>(device, scene);
+    renderer = std::make_unique<FrameRenderer>(*geometry, *pattern, *filter, settings);
+  }
   auto sink = make_sink(o.output, {.width = settings.width,
                                    .height = settings.height,
                                    .fps = scene.animation.fps,
@@ -103,7 +114,7 @@ void run_render(const RenderOptions& o) {
   ProgressLine progress(o.quiet, range.count());
   std::uint64_t samples = 0;
   double seconds = 0, tile_seconds = 0, pattern_seconds = 0;
-  render_sequence(renderer, range, *sink, [&](const FrameRecord& r) {
+  render_sequence(*renderer, range, *sink, [&](const FrameRecord& r) {
     progress.update(r);
     samples += r.render.samples;
     seconds += r.render.seconds;
@@ -117,6 +128,7 @@ void run_render(const RenderOptions& o) {
         {"scene", o.scene},
         {"output", o.output},
         {"resolution", {settings.width, settings.height}},
+        {"integrator", o.integrator},
         {"spp", settings.samples_per_pixel},
         {"pattern", pattern->name()},
         {"shutter_open", settings.shutter.open()},
@@ -164,6 +176,14 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   cmd->add_option("--shutter-ramp", o->shutter_ramp,
                   "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
+      ->capture_default_str();
+  cmd->add_option("--integrator", o->integrator,
+                  "pattern (samples from --pattern) or exact (analytic areas, the reference)")
+      ->check(CLI::IsMember({"pattern", "exact"}))
+      ->capture_default_str();
+  cmd->add_option("--tolerance", o->tolerance,
+                  "exact: absolute error allowed per pixel and moving part")
+      ->check(CLI::Range(1e-12, 1e-1))
       ->capture_default_str();
   cmd->add_option("--filter", o->filter, "Spatial filter")
       ->check(CLI::IsMember(filter_names()))

@@ -12,4 +12,11 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// A check the user asked for did not pass (shutter compare --max-rmse): exit status 3, so
+// scripts can tell it from bad input.
+class CheckFailed : public std::runtime_error {
+ public:
+  explicit CheckFailed(const std::string& message) : std::runtime_error(message) {}
+};
+
 }  // namespace shutter

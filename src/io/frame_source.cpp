@@ -1,5 +1,6 @@
 #include "io/frame_source.h"
 
+#include <filesystem>
 #include <sstream>
 
 #include "core/error.h"
@@ -65,11 +66,22 @@ std::vector<FramePattern::Match> checked_sequence(const FramePattern& pattern) {
   return files;
 }
 
+bool is_image_file(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  for (const char* e : {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff", ".hdr"}) {
+    if (ext == e) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::unique_ptr<FrameSource> open_frames(const std::string& path) {
   if (auto pattern = FramePattern::parse(path)) {
     return std::make_unique<SequenceFrames>(checked_sequence(*pattern));
+  }
+  if (is_image_file(path)) {
+    return std::make_unique<SequenceFrames>(std::vector<FramePattern::Match>{{0, path}});
   }
   return std::make_unique<VideoFrames>(path);
 }

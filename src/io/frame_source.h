@@ -19,8 +19,8 @@ class FrameSource {
 };
 
 // A path with %d (frame_%04d.png) is a sequence: it must have no missing or duplicated frame
-// numbers between its first and last file, or the error lists them. Anything else is decoded
-// as a video.
+// numbers between its first and last file, or the error lists them. An image file (.exr, .png,
+// ...) is a one-frame sequence. Anything else is decoded as a video.
 std::unique_ptr<FrameSource> open_frames(const std::string& path);
 
 }  // namespace shutter

@@ -1,0 +1,85 @@
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "analysis/image_metrics.h"
+#include "app/commands.h"
+#include "core/error.h"
+#include "io/frame_source.h"
+
+namespace shutter {
+
+namespace {
+
+struct CompareOptions {
+  std::string a, b;
+  bool json = false;
+  double max_rmse = -1;
+};
+
+// JSON has no infinity: identical frames report a PSNR of null.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json error_json(const FrameError& e) {
+  return {{"rmse", e.rmse}, {"psnr", number(e.psnr)}, {"relmse", e.relmse}};
+}
+
+void run_compare(const CompareOptions& o) {
+  auto a = open_frames(o.a);
+  auto b = open_frames(o.b);
+  SequenceError sequence;
+  nlohmann::json frames = nlohmann::json::array();
+  if (!o.json) std::printf("%6s %12s %9s %12s\n", "frame", "rmse", "psnr", "relmse");
+  for (std::size_t frame = 0;; ++frame) {
+    auto fa = a->next();
+    auto fb = b->next();
+    if (!fa && !fb) break;
+    if (!fa || !fb) {
+      throw InputError("compare: " + (fa ? o.b : o.a) + " ends after " + std::to_string(frame) +
+                       " frames, the other does not");
+    }
+    FrameError e;
+    try {
+      e = sequence.add(*fa, *fb);
+    } catch (const std::invalid_argument& size) {
+      throw InputError("compare: frame " + std::to_string(frame) + ": " + size.what());
+    }
+    if (o.json) {
+      nlohmann::json row = error_json(e);
+      row["frame"] = frame;
+      frames.push_back(row);
+    } else {
+      std::printf("%6zu %12.6g %9.3f %12.6g\n", frame, e.rmse, e.psnr, e.relmse);
+    }
+  }
+  if (sequence.frames() == 0) throw InputError("compare: no frames");
+  const FrameError all = sequence.overall();
+  if (o.json) {
+    nlohmann::json out = {{"a", o.a}, {"b", o.b}, {"frames", frames}, {"overall", error_json(all)}};
+    out["overall"]["flicker"] = sequence.flicker();
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("%6s %12.6g %9.3f %12.6g   flicker %.6g\n", "all", all.rmse, all.psnr, all.relmse,
+                sequence.flicker());
+  }
+  if (o.max_rmse >= 0 && all.rmse > o.max_rmse) {
+    throw CheckFailed("RMSE " + std::to_string(all.rmse) + " exceeds --max-rmse " +
+                      std::to_string(o.max_rmse));
+  }
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "RMSE, PSNR, relMSE and flicker of A against a reference B, frame by frame");
+  cmd->add_option("a", o->a, "Image, frame_%04d sequence or video")->required();
+  cmd->add_option("b", o->b, "The reference, of the same kind or another")->required();
+  cmd->add_flag("--json", o->json, "Print JSON instead of a table");
+  cmd->add_option("--max-rmse", o->max_rmse, "Exit with status 3 if the overall RMSE is larger")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->callback([&action, o] { action = [o] { run_compare(*o); }; });
+}
+
+}  // namespace shutter

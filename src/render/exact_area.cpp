@@ -1,0 +1,90 @@
+#include "render/exact_area.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace shutter {
+
+namespace {
+
+// ∫ √(r² − x²) dx.
+double half_chord_integral(double x, double r) {
+  const double c = std::clamp(x / r, -1.0, 1.0);
+  return 0.5 * (x * r * std::sqrt(std::max(0.0, 1 - c * c)) + r * r * std::asin(c));
+}
+
+}  // namespace
+
+double disk_box_area(double cx, double cy, double r, const Box2& box) {
+  const double x0 = std::max(box.x0 - cx, -r), x1 = std::min(box.x1 - cx, r);
+  const double y0 = box.y0 - cy, y1 = box.y1 - cy;
+  if (x0 >= x1 || y0 >= y1 || y0 >= r || y1 <= -r) return 0;
+  // Inside each piece, the chord's top is either the circle or y1 and its bottom either the
+  // circle or y0; they change only where the circle's height equals |y0| or |y1|.
+  std::array<double, 6> cuts{x0, x1};
+  std::size_t count = 2;
+  for (double y : {y0, y1}) {
+    if (std::abs(y) < r) {
+      const double x = std::sqrt(r * r - y * y);
+      for (double c : {-x, x}) {
+        if (c > x0 && c < x1) cuts[count++] = c;
+      }
+    }
+  }
+  std::sort(cuts.begin(), cuts.begin() + count);
+  double area = 0;
+  for (std::size_t i = 0; i + 1 < count; ++i) {
+    const double a = cuts[i], b = cuts[i + 1];
+    if (b <= a) continue;
+    const double m = 0.5 * (a + b), h = std::sqrt(std::max(0.0, r * r - m * m));
+    const bool top_is_circle = h < y1, bottom_is_circle = -h > y0;
+    const double top = top_is_circle ? h : y1, bottom = bottom_is_circle ? -h : y0;
+    if (top <= bottom) continue;
+    const double upper = top_is_circle ? half_chord_integral(b, r) - half_chord_integral(a, r)
+                                       : y1 * (b - a);
+    const double lower = bottom_is_circle ? -(half_chord_integral(b, r) - half_chord_integral(a, r))
+                                          : y0 * (b - a);
+    area += upper - lower;
+  }
+  return area;
+}
+
+double convex_polygon_box_area(std::span<const Point2> polygon, const Box2& box) {
+  // At most 4 + n vertices after clipping a convex n-gon by four half-planes.
+  constexpr std::size_t capacity = 32;
+  if (polygon.size() < 3 || polygon.size() > capacity - 4) return 0;
+  std::array<Point2, capacity> a{}, b{};
+  std::size_t n = polygon.size();
+  std::copy(polygon.begin(), polygon.end(), a.begin());
+  // Each edge: keep points with sign * (coordinate - bound) >= 0.
+  auto clip = [&](bool along_x, double bound, double sign) {
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& p = a[i];
+      const Point2& q = a[(i + 1) % n];
+      const double dp = sign * ((along_x ? p.x : p.y) - bound);
+      const double dq = sign * ((along_x ? q.x : q.y) - bound);
+      if (dp >= 0) b[m++] = p;
+      if ((dp >= 0) != (dq >= 0)) {
+        const double s = dp / (dp - dq);
+        b[m++] = {p.x + s * (q.x - p.x), p.y + s * (q.y - p.y)};
+      }
+    }
+    std::copy(b.begin(), b.begin() + m, a.begin());
+    n = m;
+  };
+  clip(true, box.x0, 1);
+  if (n) clip(true, box.x1, -1);
+  if (n) clip(false, box.y0, 1);
+  if (n) clip(false, box.y1, -1);
+  double twice = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& p = a[i];
+    const Point2& q = a[(i + 1) % n];
+    twice += p.x * q.y - q.x * p.y;
+  }
+  return 0.5 * std::abs(twice);
+}
+
+}  // namespace shutter

@@ -1,0 +1,341 @@
+#include "render/exact_renderer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/error.h"
+#include "render/adaptive_simpson.h"
+#include "render/exact_area.h"
+
+namespace shutter {
+
+namespace {
+
+constexpr double two_pi = 2 * std::numbers::pi;
+// Points nearer the pinhole than this (along the view axis) are clipped away.
+constexpr double near_distance = 1e-6;
+
+// Where world points land on the film (pixels, y down) at a time: the camera's mapping.
+class FilmProjection {
+ public:
+  FilmProjection(const CameraDesc& camera, int width, int height)
+      : camera_(camera), width_(width), height_(height) {
+    if (const auto* p = std::get_if<PinholeProjection>(&camera.projection)) {
+      forward_ = normalize(p->look_at - p->position);
+      right_ = normalize(cross(forward_, p->up));
+      up_ = cross(right_, forward_);
+      half_height_ = std::tan(0.5 * p->fov_degrees * std::numbers::pi / 180.0);
+    }
+  }
+
+  bool orthographic() const {
+    return std::holds_alternative<OrthographicProjection>(camera_.projection);
+  }
+  // Pixels per world unit of the orthographic camera.
+  double scale() const {
+    return height_ / std::get<OrthographicProjection>(camera_.projection).height;
+  }
+
+  Point2 orthographic_point(double x, double y, double time) const {
+    const auto& o = std::get<OrthographicProjection>(camera_.projection);
+    const double cx = o.center_x + camera_.velocity.x * time;
+    const double cy = o.center_y + camera_.velocity.y * time;
+    return {0.5 * width_ + (x - cx) * scale(), 0.5 * height_ - (y - cy) * scale()};
+  }
+
+  // Camera-space depth along the view axis, and the film point of a point in front.
+  double depth(const Vec3& p, double time) const {
+    const auto& c = std::get<PinholeProjection>(camera_.projection);
+    return dot(p - (c.position + camera_.velocity * time), forward_);
+  }
+  Point2 pinhole_point(const Vec3& p, double time) const {
+    const auto& c = std::get<PinholeProjection>(camera_.projection);
+    const Vec3 d = p - (c.position + camera_.velocity * time);
+    const double z = dot(d, forward_);
+    const double aspect = static_cast<double>(width_) / height_;
+    const double sx = dot(d, right_) / (z * half_height_ * aspect);
+    const double sy = dot(d, up_) / (z * half_height_);
+    return {0.5 * width_ * (sx + 1), 0.5 * height_ * (1 - sy)};
+  }
+
+  // A planar convex polygon on the film: projected (after near-plane clipping for the pinhole).
+  // Returns the number of film vertices written to out (0 when it is wholly behind).
+  std::size_t polygon(const std::array<Vec3, 4>& corners, double time,
+                      std::array<Point2, 8>& out) const {
+    if (orthographic()) {
+      for (std::size_t i = 0; i < 4; ++i)
+        out[i] = orthographic_point(corners[i].x, corners[i].y, time);
+      return 4;
+    }
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Vec3& p = corners[i];
+      const Vec3& q = corners[(i + 1) % 4];
+      const double dp = depth(p, time) - near_distance, dq = depth(q, time) - near_distance;
+      if (dp >= 0) out[n++] = pinhole_point(p, time);
+      if ((dp >= 0) != (dq >= 0)) out[n++] = pinhole_point(p + (q - p) * (dp / (dp - dq)), time);
+    }
+    return n;
+  }
+
+ private:
+  const CameraDesc& camera_;
+  int width_, height_;
+  Vec3 forward_, right_, up_;
+  double half_height_ = 1;
+};
+
+std::array<Vec3, 4> picket_corners(const FenceDesc& f, int index, double time) {
+  const Vec3 base = f.origin + f.direction * (index * f.spacing + f.velocity * time);
+  const Vec3 along = f.direction * f.picket_width, up{0, f.height, 0};
+  return {base, base + along, base + along + up, base + up};
+}
+
+// Spoke `index` of a wheel turned to `angle`, on the film.
+std::array<Point2, 4> spoke_on_film(const WheelDesc& w, double angle, int index,
+                                    const FilmProjection& film, double time) {
+  const double a = angle + two_pi * index / w.spokes;
+  const double c = std::cos(a), s = std::sin(a), half = 0.5 * w.spoke_width;
+  const double x0 = w.hub_radius, x1 = w.spoke_outer_x();
+  auto at = [&](double x, double y) {
+    return film.orthographic_point(w.center_x + c * x - s * y, w.center_y + s * x + c * y, time);
+  };
+  return {at(x0, -half), at(x1, -half), at(x1, half), at(x0, half)};
+}
+
+double wrap_angle(double a) {
+  a = std::fmod(a, two_pi);
+  if (a > std::numbers::pi) a -= two_pi;
+  if (a < -std::numbers::pi) a += two_pi;
+  return a;
+}
+
+}  // namespace
+
+std::string ExactRenderer::unsupported(const Scene& scene, const PixelFilter& filter) {
+  if (filter.name() != "box") {
+    return "the exact integrator integrates over the box filter's square only, not a " +
+           filter.name() + " filter";
+  }
+  if (!scene.checkerboards.empty()) {
+    return "a checkerboard to the horizon has no exact pixel areas here";
+  }
+  const bool pinhole = std::holds_alternative<PinholeProjection>(scene.camera.projection);
+  if (pinhole && !scene.wheels.empty()) {
+    return "wheels seen by a pinhole camera project to ellipses, which it does not integrate";
+  }
+  return "";
+}
+
+ExactRenderer::ExactRenderer(const Scene& scene, int width, int height, const Shutter& shutter,
+                             const PixelFilter& filter, double tolerance)
+    : scene_(scene),
+      width_(width),
+      height_(height),
+      shutter_(shutter),
+      radius_(filter.radius()),
+      tolerance_(tolerance) {
+  if (const std::string why = unsupported(scene, filter); !why.empty()) {
+    throw InputError(scene.source + ": --integrator exact cannot render this: " + why +
+                     ". For a reference, render it with many samples instead, e.g. "
+                     "--pattern sobol --spp 65536");
+  }
+}
+
+Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
+  const auto start = std::chrono::steady_clock::now();
+  const FilmProjection film(scene_.camera, width_, height_);
+  const double duration = scene_.frame_duration();
+  const double frame_time = static_cast<double>(frame) * duration;
+  const double open = shutter_.time_at(0, frame_time, duration);
+  const double close = shutter_.time_at(1, frame_time, duration);
+  const double span = close - open;
+  const bool instant = shutter_.instantaneous();
+  const double camera_speed = length(scene_.camera.velocity);
+
+  // Film bounding boxes of every picket over the whole exposure, so pixels test only the
+  // pickets that can reach them, and how far it moves measured in its own width (or in
+  // pixels, if it is wider than one).
+  struct PicketReach {
+    Box2 box;
+    double crossings;
+  };
+  std::vector<std::vector<PicketReach>> pickets(scene_.fences.size());
+  for (std::size_t f = 0; f < scene_.fences.size(); ++f) {
+    const FenceDesc& fence = scene_.fences[f];
+    for (int i = 0; i < fence.pickets; ++i) {
+      PicketReach reach{{1e300, 1e300, -1e300, -1e300}, 0};
+      bool behind = false;
+      std::array<Point2, 4> start{};
+      std::array<Point2, 8> projected{};
+      double motion = 0, feature = 1;
+      for (int end = 0; end < 2; ++end) {
+        const double t = end ? close : open;
+        const auto corners = picket_corners(fence, i, t);
+        for (std::size_t k = 0; k < 4; ++k) {
+          if (!film.orthographic() && film.depth(corners[k], t) <= near_distance) behind = true;
+          const Point2 p = film.orthographic()
+                               ? film.orthographic_point(corners[k].x, corners[k].y, t)
+                               : (behind ? Point2{} : film.pinhole_point(corners[k], t));
+          reach.box = {std::min(reach.box.x0, p.x), std::min(reach.box.y0, p.y),
+                       std::max(reach.box.x1, p.x), std::max(reach.box.y1, p.y)};
+          if (end == 0) start[k] = p;
+          if (end == 1) motion = std::max(motion, std::hypot(p.x - start[k].x, p.y - start[k].y));
+        }
+        if (!behind) {
+          const Point2 a = film.polygon(corners, t, projected) ? projected[0] : Point2{};
+          feature = std::min(feature, std::hypot(projected[1].x - a.x, projected[1].y - a.y));
+        }
+      }
+      reach.crossings = motion / std::max(feature, 1e-3);
+      // Partly behind the pinhole, a picket can project anywhere, and move without bound.
+      // Otherwise the swept picket lies in the hull of its two end positions, whose projection
+      // lies in the hull of the projected corners.
+      if (behind) reach = {{-1e300, -1e300, 1e300, 1e300}, 1e6};
+      pickets[f].push_back(reach);
+    }
+  }
+
+  Image image(width_, height_);
+  tbb::parallel_for(0, height_, [&](int py) {
+    std::vector<std::pair<std::size_t, int>> candidates;
+    for (int px = 0; px < width_; ++px) {
+      const Box2 pixel{px + 0.5 - radius_, py + 0.5 - radius_, px + 0.5 + radius_,
+                       py + 0.5 + radius_};
+      const double pixel_area = pixel.area();
+      Color value = scene_.background;
+      // Integrates coverage(t) over the exposure, weighted by the shutter's shape. `crossings`
+      // is how far the part moves across the film during the exposure, in units of the smaller
+      // of a pixel and the part's own width: the scale of the kinks in coverage(t). Panels of a
+      // quarter of that: with half, five nodes could straddle an edge's entry and fit a
+      // quadratic by chance (seen on the wagon wheel and the fence, off by 1.2e-5 at 1e-5).
+      auto over_shutter = [&](auto&& coverage, double crossings) {
+        if (instant) return coverage(open);
+        const int panels = static_cast<int>(std::clamp(std::ceil(4 * crossings), 2.0, 32768.0));
+        return integrate_adaptive(
+            [&](double x) {
+              const double d = shutter_.density(x);
+              return d > 0 ? d * coverage(open + x * span) : 0.0;
+            },
+            0.0, 1.0, tolerance_, panels);
+      };
+      auto add = [&](Color color, double area) {
+        value += (color - scene_.background) * static_cast<float>(area);
+      };
+
+      for (const WheelDesc& w : scene_.wheels) {
+        // Hub and rim look the same however the wheel turns; only a moving camera moves them.
+        auto circles = [&](double t) {
+          const Point2 c = film.orthographic_point(w.center_x, w.center_y, t);
+          const double s = film.scale();
+          return std::array<double, 3>{disk_box_area(c.x, c.y, w.hub_radius * s, pixel),
+                                       disk_box_area(c.x, c.y, w.radius * s, pixel),
+                                       disk_box_area(c.x, c.y, w.rim_inner_radius() * s, pixel)};
+        };
+        if (camera_speed == 0) {
+          const auto a = circles(open);
+          add(w.hub_color, a[0] / pixel_area);
+          add(w.rim_color, (a[1] - a[2]) / pixel_area);
+        } else {
+          const double motion = camera_speed * span * film.scale();
+          add(w.hub_color,
+              over_shutter([&](double t) { return circles(t)[0]; }, motion) / pixel_area);
+          add(w.rim_color, over_shutter(
+                               [&](double t) {
+                                 const auto a = circles(t);
+                                 return a[1] - a[2];
+                               },
+                               motion) /
+                               pixel_area);
+        }
+
+        // Spokes: only those whose angle comes near the pixel's, as seen from the wheel centre.
+        const Point2 centre = film.orthographic_point(w.center_x, w.center_y, open);
+        const double s = film.scale();
+        const double camera_motion = camera_speed * span * s;
+        const double dx = px + 0.5 - centre.x, dy = centre.y - (py + 0.5);  // y up, as in the world
+        const double rho = std::hypot(dx, dy),
+                     reach = radius_ * std::numbers::sqrt2 + camera_motion;
+        if (rho - reach > w.spoke_outer_x() * s || rho + reach < w.hub_radius * s) continue;
+        const double pixel_angle = std::atan2(dy, dx);
+        const double nearest = std::max(rho - reach, 0.5 * w.spoke_width * s);
+        const double window =
+            (rho <= reach ? std::numbers::pi : std::asin(std::min(1.0, reach / rho))) +
+            std::asin(std::min(1.0, 0.5 * w.spoke_width * s / nearest));
+        const double spacing = two_pi / w.spokes;
+        auto spokes = [&](double t) {
+          const double angle = w.angle_at(t);
+          double area = 0;
+          if (window >= std::numbers::pi) {
+            for (int i = 0; i < w.spokes; ++i) {
+              const auto poly = spoke_on_film(w, angle, i, film, t);
+              area += convex_polygon_box_area(poly, pixel);
+            }
+            return area;
+          }
+          // The spoke nearest the pixel's angle, then its neighbours while within the window.
+          const double offset = wrap_angle(pixel_angle - angle);
+          const int nearest_spoke = static_cast<int>(std::lround(offset / spacing));
+          for (int step = 0; 2 * step <= w.spokes; ++step) {
+            bool any = false;
+            for (int sign : {1, -1}) {
+              // Each spoke once: step 0, and the one opposite when the count is even.
+              if (sign < 0 && (step == 0 || 2 * step == w.spokes)) continue;
+              const int i = nearest_spoke + sign * step;
+              if (std::abs(wrap_angle(offset - i * spacing)) > window) continue;
+              any = true;
+              const auto poly =
+                  spoke_on_film(w, angle, ((i % w.spokes) + w.spokes) % w.spokes, film, t);
+              area += convex_polygon_box_area(poly, pixel);
+            }
+            if (!any && step > 0) break;
+          }
+          return area;
+        };
+        const double fastest =
+            std::max(std::abs(w.angular_speed_at(open)), std::abs(w.angular_speed_at(close)));
+        const double motion = fastest * span * (rho + reach) + camera_motion;
+        const double feature = std::min(1.0, w.spoke_width * s);
+        add(w.spoke_color, over_shutter(spokes, motion / feature) / pixel_area);
+      }
+
+      for (std::size_t f = 0; f < scene_.fences.size(); ++f) {
+        const FenceDesc& fence = scene_.fences[f];
+        candidates.clear();
+        double crossings = 0;
+        for (int i = 0; i < fence.pickets; ++i) {
+          const Box2& b = pickets[f][i].box;
+          if (b.x1 <= pixel.x0 || b.x0 >= pixel.x1 || b.y1 <= pixel.y0 || b.y0 >= pixel.y1)
+            continue;
+          candidates.push_back({f, i});
+          crossings = std::max(crossings, pickets[f][i].crossings);
+        }
+        if (candidates.empty()) continue;
+        auto coverage = [&](double t) {
+          double area = 0;
+          std::array<Point2, 8> poly{};
+          for (const auto& [fi, i] : candidates) {
+            const std::size_t n = film.polygon(picket_corners(fence, i, t), t, poly);
+            area += convex_polygon_box_area(std::span<const Point2>(poly.data(), n), pixel);
+          }
+          return area;
+        };
+        add(fence.color, over_shutter(coverage, crossings) / pixel_area);
+      }
+      image.at(px, py) = value;
+    }
+  });
+  if (stats) {
+    *stats = {};
+    stats->seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return image;
+}
+
+}  // namespace shutter

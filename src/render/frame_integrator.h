@@ -1,0 +1,25 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/image.h"
+
+namespace shutter {
+
+struct FrameStats {
+  std::uint64_t samples = 0;       // rays traced (0 for the exact integrator)
+  double seconds = 0;              // wall time, scene build included
+  double build_seconds = 0;        // the frame's Embree scene
+  double tile_seconds = 0;         // thread time in tiles, summed over threads
+  double pattern_seconds = 0;      // of which generating pattern points
+  std::uint64_t short_pixels = 0;  // pixels whose pattern placed fewer points than asked
+};
+
+// Something that turns a frame number into a frame: the integrators of DESIGN §4.
+class FrameIntegrator {
+ public:
+  virtual ~FrameIntegrator() = default;
+  virtual Image render(std::int64_t frame, FrameStats* stats = nullptr) const = 0;
+};
+
+}  // namespace shutter

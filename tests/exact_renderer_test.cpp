@@ -1,0 +1,183 @@
+#include "render/exact_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "analysis/image_metrics.h"
+#include "core/error.h"
+#include "render/frame_renderer.h"
+#include "sampling/pattern_factory.h"
+#include "scene/scene_loader.h"
+#include "test_support.h"
+
+namespace shutter {
+namespace {
+
+Image exact(const Scene& scene, double angle, std::int64_t frame = 0, double tolerance = 1e-5) {
+  BoxFilter box;
+  return ExactRenderer(scene, scene.camera.width, scene.camera.height, Shutter::from_angle(angle),
+                       box, tolerance)
+      .render(frame);
+}
+
+Image sampled(const Scene& scene, double angle, int spp, std::int64_t frame = 0) {
+  EmbreeDevice device;
+  SceneGeometry geometry(device, scene);
+  const auto pattern = make_pattern({.name = "sobol", .dims = 3});
+  BoxFilter box;
+  return FrameRenderer(geometry, *pattern, box,
+                       {.width = scene.camera.width,
+                        .height = scene.camera.height,
+                        .samples_per_pixel = spp,
+                        .seed = 3,
+                        .shutter = Shutter::from_angle(angle)})
+      .render(frame);
+}
+
+double sum_of(const Image& image) {
+  double s = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) s += image.at(x, y).r;
+  }
+  return s;
+}
+
+// Every pixel is the fraction of its square that the wheel covers, so summed over the image
+// and scaled by a pixel's world area they give the wheel's area: hub + rim + spoke rectangles.
+TEST(ExactRenderer, PixelAreasSumToTheWheelsArea) {
+  const Scene scene = testing::wheel_scene(0.8, 160, 90);
+  const WheelDesc& w = scene.wheels[0];
+  const double pixel = 2.4 / 90;
+  const double analytic =
+      std::numbers::pi * w.hub_radius * w.hub_radius +
+      std::numbers::pi * (w.radius * w.radius - w.rim_inner_radius() * w.rim_inner_radius()) +
+      w.spokes * w.spoke_width * (w.spoke_outer_x() - w.hub_radius);
+  for (std::int64_t frame : {0, 3}) {
+    EXPECT_NEAR(sum_of(exact(scene, 0, frame)) * pixel * pixel, analytic, 1e-6) << frame;
+  }
+}
+
+TEST(ExactRenderer, InstantaneousExactIsTheAreaAtThatInstant) {
+  const Scene scene = testing::wheel_scene(0.8, 64, 37);
+  const Image image = exact(scene, 0);
+  // Inside a spoke (see the motion-blur test's geometry), between spokes, on the hub.
+  EXPECT_FLOAT_EQ(image.at(44, 18).r, 1.0f);
+  EXPECT_FLOAT_EQ(image.at(44, 14).r, 0.0f);
+  EXPECT_FLOAT_EQ(image.at(32, 18).r, 1.0f);
+  // A pixel cut by the spoke's edge is partly covered, exactly as the rectangle says: the
+  // spoke along +x spans y in [-0.04, 0.04]; row 17 spans y in [0.0324, 0.0973].
+  const double pixel = 2.4 / 37, top = 1.2 - 17 * pixel;
+  const double covered = (0.04 - (top - pixel)) / pixel;
+  EXPECT_NEAR(image.at(44, 17).r, covered, 1e-6);
+}
+
+TEST(ExactRenderer, TurningByOneSpokeSpacingGivesTheSameOpenShutterFrame) {
+  Scene a = testing::wheel_scene(1.1, 64, 36);
+  Scene b = a;
+  b.wheels[0].phase_degrees = 360.0 / b.wheels[0].spokes;
+  const FrameError e = frame_error(exact(a, 360, 2), exact(b, 360, 2));
+  EXPECT_LT(std::sqrt(e.mse), 1e-6);
+  double worst = 0;
+  const Image ia = exact(a, 360, 2), ib = exact(b, 360, 2);
+  for (int y = 0; y < 36; ++y) {
+    for (int x = 0; x < 64; ++x)
+      worst = std::max(worst, double(std::abs(ia.at(x, y).r - ib.at(x, y).r)));
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+// At F/k rev/s a 360° shutter sees the spokes turn exactly one spacing, so each point is
+// covered for the fraction 2k·asin(w/2ρ)/2π of the time: the quadrature must reproduce that.
+TEST(ExactRenderer, OpenShutterMatchesTheRadialTimeAverage) {
+  const Scene scene = testing::wheel_scene(24.0 / 8, 64, 36);
+  const WheelDesc& w = scene.wheels[0];
+  const Image image = exact(scene, 360);
+  const double pixel = 2.4 / 36, left = -32 * pixel, top = 1.2;
+  for (auto [px, py] :
+       {std::pair{39, 17}, std::pair{24, 12}, std::pair{36, 9}, std::pair{28, 14}}) {
+    double expected = 0;
+    const int n = 400;
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        const double rho =
+            std::hypot(left + (px + (a + 0.5) / n) * pixel, top - (py + (b + 0.5) / n) * pixel);
+        expected += w.spokes * 2 * std::asin(0.5 * w.spoke_width / rho) / (2 * std::numbers::pi);
+      }
+    }
+    EXPECT_NEAR(image.at(px, py).r, expected / (n * n), 2e-5) << px << "," << py;
+  }
+}
+
+// The stated tolerance holds: no pixel at the default 1e-5 strays further than that from a frame
+// integrated a hundred thousand times more tightly, on the fast accelerating wagon wheel.
+TEST(ExactRenderer, MeetsItsStatedTolerance) {
+  for (const auto& [name, frame] : {std::pair{"wagon_wheel", 100}, std::pair{"picket_fence", 20}}) {
+    const Scene scene = load_scene(testing::source_path("scenes/" + std::string(name) + ".toml"));
+    for (double angle : {360.0, 180.0}) {
+      SCOPED_TRACE(name);
+      BoxFilter box;
+      auto render = [&](double tolerance) {
+        return ExactRenderer(scene, 96, 54, Shutter::from_angle(angle), box, tolerance)
+            .render(frame);
+      };
+      const Image loose = render(1e-5), tight = render(1e-10);
+      double worst = 0;
+      for (int y = 0; y < 54; ++y) {
+        for (int x = 0; x < 96; ++x) {
+          worst = std::max(worst, double(std::abs(loose.at(x, y).r - tight.at(x, y).r)));
+        }
+      }
+      EXPECT_LT(worst, 1e-5) << "shutter " << angle;
+    }
+  }
+}
+
+double rmse(const Image& a, const Image& b) {
+  return frame_error(a, b).rmse;
+}
+
+// The two ways to the same integral agree: analytic areas, and 65,536 space-time samples.
+class CrossValidation : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CrossValidation, ExactAgreesWithHighSampleCounts) {
+  Scene scene;
+  if (GetParam() == "wheel") {
+    scene = testing::wheel_scene(2.2, 64, 36);
+    scene.wheels[0].spoke_color = {0.9f, 0.5f, 0.2f};
+    scene.background = {0.1f, 0.2f, 0.3f};
+  } else {
+    scene = load_scene(testing::source_path("scenes/picket_fence.toml"));
+    scene.camera.width = 64;
+    scene.camera.height = 36;
+  }
+  const Image reference = exact(scene, 360, 5);
+  const double dense = rmse(sampled(scene, 360, 65536, 5), reference);
+  EXPECT_LE(dense, 2e-3);
+  const double at256 = rmse(sampled(scene, 360, 256, 5), reference);
+  const double at4096 = rmse(sampled(scene, 360, 4096, 5), reference);
+  EXPECT_GT(at256, 3 * at4096) << at256 << " " << at4096;  // 16x the samples: at least n^-0.4
+  EXPECT_GT(at4096, dense);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CrossValidation, ::testing::Values("wheel", "fence"));
+
+TEST(ExactRenderer, RefusesWhatItCannotDoAndSaysWhatToDoInstead) {
+  BoxFilter box;
+  TentFilter tent;
+  const Scene checker = load_scene(testing::source_path("scenes/checkerboard.toml"));
+  try {
+    ExactRenderer(checker, 64, 36, Shutter::from_angle(0), box);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("checkerboard"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("--spp 65536"), std::string::npos);
+  }
+  const Scene wheel = testing::wheel_scene(1);
+  EXPECT_THROW(ExactRenderer(wheel, 64, 36, Shutter::from_angle(0), tent), InputError);
+  EXPECT_NO_THROW(ExactRenderer(wheel, 64, 36, Shutter::from_angle(0), box));
+}
+
+}  // namespace
+}  // namespace shutter
