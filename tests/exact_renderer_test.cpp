@@ -113,7 +113,9 @@ TEST(ExactRenderer, OpenShutterMatchesTheRadialTimeAverage) {
 // The stated tolerance holds: no pixel at the default 1e-5 strays further than that from a frame
 // integrated a hundred thousand times more tightly, on the fast accelerating wagon wheel.
 TEST(ExactRenderer, MeetsItsStatedTolerance) {
-  for (const auto& [name, frame] : {std::pair{"wagon_wheel", 100}, std::pair{"picket_fence", 20}}) {
+  // Fence frame 5 has pickets straddling the camera's plane; frame 20 has them all in front.
+  for (const auto& [name, frame] : {std::pair{"wagon_wheel", 100}, std::pair{"picket_fence", 5},
+                                    std::pair{"picket_fence", 20}}) {
     const Scene scene = load_scene(testing::source_path("scenes/" + std::string(name) + ".toml"));
     for (double angle : {360.0, 180.0}) {
       SCOPED_TRACE(name);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "core/error.h"
@@ -96,6 +97,59 @@ std::array<Vec3, 4> picket_corners(const FenceDesc& f, int index, double time) {
   return {base, base + along, base + along + up, base + up};
 }
 
+// What an exposure can do to one picket on the film: the box it stays in, and how far it moves
+// in units of the smaller of its own width and a pixel.
+struct PicketReach {
+  Box2 box;
+  double crossings = 0;
+};
+
+// nullopt for a picket behind the pinhole throughout (depth is linear in time, so behind at
+// both ends is behind in between). In front throughout, the swept picket lies in the hull of
+// its end positions, whose projection lies in the hull of the projected corners. Straddling the
+// camera's plane, it can project anywhere: the whole film, and a motion estimated from the
+// corners that stay in front, with a margin (tests check frames where this happens).
+std::optional<PicketReach> picket_reach(const FenceDesc& fence, int index,
+                                        const FilmProjection& film, double open, double close) {
+  const std::array<std::array<Vec3, 4>, 2> corners{picket_corners(fence, index, open),
+                                                   picket_corners(fence, index, close)};
+  const std::array<double, 2> times{open, close};
+  std::array<std::array<bool, 4>, 2> front{};
+  int in_front = 0;
+  for (int e = 0; e < 2; ++e) {
+    for (int k = 0; k < 4; ++k) {
+      front[e][k] = film.orthographic() || film.depth(corners[e][k], times[e]) > near_distance;
+      in_front += front[e][k];
+    }
+  }
+  if (in_front == 0) return std::nullopt;
+  auto project = [&](int e, int k) {
+    return film.orthographic()
+               ? film.orthographic_point(corners[e][k].x, corners[e][k].y, times[e])
+               : film.pinhole_point(corners[e][k], times[e]);
+  };
+  double motion = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (!front[0][k] || !front[1][k]) continue;
+    const Point2 a = project(0, k), b = project(1, k);
+    motion = std::max(motion, std::hypot(b.x - a.x, b.y - a.y));
+  }
+  if (in_front < 8) return PicketReach{{-1e300, -1e300, 1e300, 1e300}, motion + 64};
+  PicketReach reach{{1e300, 1e300, -1e300, -1e300}, 0};
+  double feature = 1;
+  for (int e = 0; e < 2; ++e) {
+    for (int k = 0; k < 4; ++k) {
+      const Point2 p = project(e, k);
+      reach.box = {std::min(reach.box.x0, p.x), std::min(reach.box.y0, p.y),
+                   std::max(reach.box.x1, p.x), std::max(reach.box.y1, p.y)};
+    }
+    const Point2 a = project(e, 0), b = project(e, 1);  // the picket's bottom edge
+    feature = std::min(feature, std::hypot(b.x - a.x, b.y - a.y));
+  }
+  reach.crossings = motion / std::max(feature, 1e-3);
+  return reach;
+}
+
 // Spoke `index` of a wheel turned to `angle`, on the film.
 std::array<Point2, 4> spoke_on_film(const WheelDesc& w, double angle, int index,
                                     const FilmProjection& film, double time) {
@@ -158,52 +212,18 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const bool instant = shutter_.instantaneous();
   const double camera_speed = length(scene_.camera.velocity);
 
-  // Film bounding boxes of every picket over the whole exposure, so pixels test only the
-  // pickets that can reach them, and how far it moves measured in its own width (or in
-  // pixels, if it is wider than one).
-  struct PicketReach {
-    Box2 box;
-    double crossings;
-  };
-  std::vector<std::vector<PicketReach>> pickets(scene_.fences.size());
+  // Per picket, what it can do during the exposure, so pixels test only the pickets that can
+  // reach them.
+  std::vector<std::vector<std::optional<PicketReach>>> pickets(scene_.fences.size());
   for (std::size_t f = 0; f < scene_.fences.size(); ++f) {
-    const FenceDesc& fence = scene_.fences[f];
-    for (int i = 0; i < fence.pickets; ++i) {
-      PicketReach reach{{1e300, 1e300, -1e300, -1e300}, 0};
-      bool behind = false;
-      std::array<Point2, 4> start{};
-      std::array<Point2, 8> projected{};
-      double motion = 0, feature = 1;
-      for (int end = 0; end < 2; ++end) {
-        const double t = end ? close : open;
-        const auto corners = picket_corners(fence, i, t);
-        for (std::size_t k = 0; k < 4; ++k) {
-          if (!film.orthographic() && film.depth(corners[k], t) <= near_distance) behind = true;
-          const Point2 p = film.orthographic()
-                               ? film.orthographic_point(corners[k].x, corners[k].y, t)
-                               : (behind ? Point2{} : film.pinhole_point(corners[k], t));
-          reach.box = {std::min(reach.box.x0, p.x), std::min(reach.box.y0, p.y),
-                       std::max(reach.box.x1, p.x), std::max(reach.box.y1, p.y)};
-          if (end == 0) start[k] = p;
-          if (end == 1) motion = std::max(motion, std::hypot(p.x - start[k].x, p.y - start[k].y));
-        }
-        if (!behind) {
-          const Point2 a = film.polygon(corners, t, projected) ? projected[0] : Point2{};
-          feature = std::min(feature, std::hypot(projected[1].x - a.x, projected[1].y - a.y));
-        }
-      }
-      reach.crossings = motion / std::max(feature, 1e-3);
-      // Partly behind the pinhole, a picket can project anywhere, and move without bound.
-      // Otherwise the swept picket lies in the hull of its two end positions, whose projection
-      // lies in the hull of the projected corners.
-      if (behind) reach = {{-1e300, -1e300, 1e300, 1e300}, 1e6};
-      pickets[f].push_back(reach);
+    for (int i = 0; i < scene_.fences[f].pickets; ++i) {
+      pickets[f].push_back(picket_reach(scene_.fences[f], i, film, open, close));
     }
   }
 
   Image image(width_, height_);
   tbb::parallel_for(0, height_, [&](int py) {
-    std::vector<std::pair<std::size_t, int>> candidates;
+    std::vector<int> candidates;
     for (int px = 0; px < width_; ++px) {
       const Box2 pixel{px + 0.5 - radius_, py + 0.5 - radius_, px + 0.5 + radius_,
                        py + 0.5 + radius_};
@@ -214,7 +234,7 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
       // of a pixel and the part's own width: the scale of the kinks in coverage(t). Panels of a
       // quarter of that: with half, five nodes could straddle an edge's entry and fit a
       // quadratic by chance (seen on the wagon wheel and the fence, off by 1.2e-5 at 1e-5).
-      auto over_shutter = [&](auto&& coverage, double crossings) {
+      auto over_shutter = [&](auto&& coverage, double crossings, double tolerance) {
         if (instant) return coverage(open);
         const int panels = static_cast<int>(std::clamp(std::ceil(4 * crossings), 2.0, 32768.0));
         return integrate_adaptive(
@@ -222,7 +242,7 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
               const double d = shutter_.density(x);
               return d > 0 ? d * coverage(open + x * span) : 0.0;
             },
-            0.0, 1.0, tolerance_, panels);
+            0.0, 1.0, tolerance, panels);
       };
       auto add = [&](Color color, double area) {
         value += (color - scene_.background) * static_cast<float>(area);
@@ -243,15 +263,13 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
           add(w.rim_color, (a[1] - a[2]) / pixel_area);
         } else {
           const double motion = camera_speed * span * film.scale();
-          add(w.hub_color,
-              over_shutter([&](double t) { return circles(t)[0]; }, motion) / pixel_area);
-          add(w.rim_color, over_shutter(
-                               [&](double t) {
-                                 const auto a = circles(t);
-                                 return a[1] - a[2];
-                               },
-                               motion) /
-                               pixel_area);
+          auto hub = [&](double t) { return circles(t)[0]; };
+          auto rim = [&](double t) {
+            const auto a = circles(t);
+            return a[1] - a[2];
+          };
+          add(w.hub_color, over_shutter(hub, motion, tolerance_) / pixel_area);
+          add(w.rim_color, over_shutter(rim, motion, tolerance_) / pixel_area);
         }
 
         // Spokes: only those whose angle comes near the pixel's, as seen from the wheel centre.
@@ -301,31 +319,32 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
             std::max(std::abs(w.angular_speed_at(open)), std::abs(w.angular_speed_at(close)));
         const double motion = fastest * span * (rho + reach) + camera_motion;
         const double feature = std::min(1.0, w.spoke_width * s);
-        add(w.spoke_color, over_shutter(spokes, motion / feature) / pixel_area);
+        add(w.spoke_color, over_shutter(spokes, motion / feature, tolerance_) / pixel_area);
       }
 
       for (std::size_t f = 0; f < scene_.fences.size(); ++f) {
         const FenceDesc& fence = scene_.fences[f];
         candidates.clear();
-        double crossings = 0;
         for (int i = 0; i < fence.pickets; ++i) {
-          const Box2& b = pickets[f][i].box;
+          if (!pickets[f][i]) continue;
+          const Box2& b = pickets[f][i]->box;
           if (b.x1 <= pixel.x0 || b.x0 >= pixel.x1 || b.y1 <= pixel.y0 || b.y0 >= pixel.y1)
             continue;
-          candidates.push_back({f, i});
-          crossings = std::max(crossings, pickets[f][i].crossings);
+          candidates.push_back(i);
         }
-        if (candidates.empty()) continue;
-        auto coverage = [&](double t) {
-          double area = 0;
-          std::array<Point2, 8> poly{};
-          for (const auto& [fi, i] : candidates) {
+        // Coverage is additive, so each picket is integrated on its own scale (a distant one
+        // is narrow but slow) with an even share of the pixel's tolerance.
+        double area = 0;
+        for (int i : candidates) {
+          auto coverage = [&](double t) {
+            std::array<Point2, 8> poly{};
             const std::size_t n = film.polygon(picket_corners(fence, i, t), t, poly);
-            area += convex_polygon_box_area(std::span<const Point2>(poly.data(), n), pixel);
-          }
-          return area;
-        };
-        add(fence.color, over_shutter(coverage, crossings) / pixel_area);
+            return convex_polygon_box_area(std::span<const Point2>(poly.data(), n), pixel);
+          };
+          area += over_shutter(coverage, pickets[f][i]->crossings,
+                               tolerance_ / static_cast<double>(candidates.size()));
+        }
+        add(fence.color, area / pixel_area);
       }
       image.at(px, py) = value;
     }
