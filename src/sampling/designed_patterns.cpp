@@ -10,8 +10,7 @@ constexpr std::size_t pool_size = 8;
 
 PoissonDiskPattern::PoissonDiskPattern(int dims, double relative_radius, double time_scale,
                                        Randomization r)
-    : dims_(dims),
-      relative_radius_(relative_radius),
+    : BasicPattern("poisson-disk", dims, {.needs_count = true, .can_fail = true}),
       randomization_(r),
       sets_(pool_size, [=](std::size_t n, std::uint64_t seed) {
         return poisson_disk_dart_throwing(dims, n, relative_radius, time_scale, seed,
@@ -25,7 +24,9 @@ std::size_t PoissonDiskPattern::generate(std::uint64_t key, std::span<SamplePoin
 }
 
 BestCandidatePattern::BestCandidatePattern(int dims, int quality, Randomization r)
-    : dims_(dims), randomization_(r), sets_(pool_size, [=](std::size_t n, std::uint64_t seed) {
+    : BasicPattern("best-candidate", dims, {.progressive = true}),
+      randomization_(r),
+      sets_(pool_size, [=](std::size_t n, std::uint64_t seed) {
         return best_candidate_sequence(dims, n, quality, seed);
       }) {}
 

@@ -12,34 +12,23 @@ namespace shutter {
 // Poisson disk by dart throwing: no two points closer than d = relative_radius · 2 r_max(n)
 // (point_set_designs.h), toroidal, time scaled by time_scale in 3D. A density it cannot reach
 // within 1000 + 1000·n attempts leaves the set short: generate() returns how many it placed.
-class PoissonDiskPattern final : public Pattern {
+class PoissonDiskPattern final : public BasicPattern {
  public:
   PoissonDiskPattern(int dims, double relative_radius, double time_scale, Randomization r);
-  std::string name() const override { return "poisson-disk"; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.needs_count = true, .can_fail = true}; }
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
-  double relative_radius() const { return relative_radius_; }
-
  private:
-  int dims_;
-  double relative_radius_;
   Randomization randomization_;
   PrecomputedSets sets_;
 };
 
 // Mitchell's best candidate with quality factor q: progressive, so a pixel may take any prefix.
-class BestCandidatePattern final : public Pattern {
+class BestCandidatePattern final : public BasicPattern {
  public:
   BestCandidatePattern(int dims, int quality, Randomization r);
-  std::string name() const override { return "best-candidate"; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.progressive = true}; }
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
  private:
-  int dims_;
   Randomization randomization_;
   PrecomputedSets sets_;
 };

@@ -42,13 +42,16 @@ constexpr std::uint32_t owen_scramble_reversed(std::uint32_t x, std::uint32_t se
 }
 
 // A coordinate made of 32 fraction bits is exact in a double, and so is the way back.
-std::uint32_t bits_of(double v) { return static_cast<std::uint32_t>(v * 0x1.0p32); }
+std::uint32_t bits_of(double v) {
+  return static_cast<std::uint32_t>(v * 0x1.0p32);
+}
 
 // The raw set with every coordinate's 32 bits reversed, for Owen scrambling.
 PrecomputedSets::Set reversed(const PrecomputedSets::Set& raw) {
   PrecomputedSets::Set out(raw.size());
   auto flip = [](double v) { return unit_from_bits(reverse_bits(bits_of(v))); };
-  for (std::size_t i = 0; i < raw.size(); ++i) out[i] = {flip(raw[i].x), flip(raw[i].y), flip(raw[i].t)};
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    out[i] = {flip(raw[i].x), flip(raw[i].y), flip(raw[i].t)};
   return out;
 }
 
@@ -74,16 +77,15 @@ std::uint32_t sobol_bits(std::uint32_t i, int dimension) {
 ConstructedPattern::ConstructedPattern(std::string name, int dims, PatternTraits traits,
                                        Construction construction, Scrambling scrambling,
                                        Randomization randomization)
-    : name_(std::move(name)),
-      dims_(dims),
-      traits_(traits),
+    : BasicPattern(std::move(name), dims, traits),
       scrambling_(scrambling),
       randomization_(randomization),
-      raw_(1, [construction](std::size_t n, std::uint64_t) {
-        PrecomputedSets::Set set(n);
-        construction(set);
-        return set;
-      }),
+      raw_(1,
+           [construction](std::size_t n, std::uint64_t) {
+             PrecomputedSets::Set set(n);
+             construction(set);
+             return set;
+           }),
       reversed_(1, [construction](std::size_t n, std::uint64_t) {
         PrecomputedSets::Set set(n);
         construction(set);
@@ -111,43 +113,53 @@ std::size_t ConstructedPattern::generate(std::uint64_t key, std::span<SamplePoin
 }
 
 std::unique_ptr<Pattern> make_hammersley(int dims, Randomization r) {
-  return make("hammersley", dims, {.needs_count = true}, [dims](std::span<SamplePoint> out) {
-    const double n = static_cast<double>(out.size());
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      out[i] = {i / n, radical_inverse(2, i), dims == 3 ? radical_inverse(3, i) : 0.0};
-    }
-  }, ConstructedPattern::Scrambling::ToroidalShift, r);
+  return make(
+      "hammersley", dims, {.needs_count = true},
+      [dims](std::span<SamplePoint> out) {
+        const double n = static_cast<double>(out.size());
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          out[i] = {i / n, radical_inverse(2, i), dims == 3 ? radical_inverse(3, i) : 0.0};
+        }
+      },
+      ConstructedPattern::Scrambling::ToroidalShift, r);
 }
 
 std::unique_ptr<Pattern> make_halton(int dims, Randomization r) {
-  return make("halton", dims, {.progressive = true}, [dims](std::span<SamplePoint> out) {
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      out[i] = {radical_inverse(2, i), radical_inverse(3, i),
-                dims == 3 ? radical_inverse(5, i) : 0.0};
-    }
-  }, ConstructedPattern::Scrambling::ToroidalShift, r);
+  return make(
+      "halton", dims, {.progressive = true},
+      [dims](std::span<SamplePoint> out) {
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          out[i] = {radical_inverse(2, i), radical_inverse(3, i),
+                    dims == 3 ? radical_inverse(5, i) : 0.0};
+        }
+      },
+      ConstructedPattern::Scrambling::ToroidalShift, r);
 }
 
 std::unique_ptr<Pattern> make_larcher_pillichshammer(int dims, Randomization r) {
-  return make("larcher-pillichshammer", dims, {.needs_count = true},
-              [dims](std::span<SamplePoint> out) {
-                const double n = static_cast<double>(out.size());
-                for (std::size_t i = 0; i < out.size(); ++i) {
-                  const auto lp = larcher_pillichshammer_bits(static_cast<std::uint32_t>(i));
-                  out[i] = {i / n, unit_from_bits(lp), dims == 3 ? radical_inverse(3, i) : 0.0};
-                }
-              },
-              ConstructedPattern::Scrambling::ToroidalShift, r);
+  return make(
+      "larcher-pillichshammer", dims, {.needs_count = true},
+      [dims](std::span<SamplePoint> out) {
+        const double n = static_cast<double>(out.size());
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          const auto lp = larcher_pillichshammer_bits(static_cast<std::uint32_t>(i));
+          out[i] = {i / n, unit_from_bits(lp), dims == 3 ? radical_inverse(3, i) : 0.0};
+        }
+      },
+      ConstructedPattern::Scrambling::ToroidalShift, r);
 }
 
 std::unique_ptr<Pattern> make_sobol(int dims, Randomization r) {
-  return make("sobol", dims, {.progressive = true}, [dims](std::span<SamplePoint> out) {
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      const auto index = static_cast<std::uint32_t>(i);
-      out[i] = {unit_from_bits(sobol_bits(index, 0)), unit_from_bits(sobol_bits(index, 1)),
-                dims == 3 ? unit_from_bits(sobol_bits(index, 2)) : 0.0};
-    }
-  }, ConstructedPattern::Scrambling::Owen, r);
+  return make(
+      "sobol", dims, {.progressive = true},
+      [dims](std::span<SamplePoint> out) {
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          const auto index = static_cast<std::uint32_t>(i);
+          out[i] = {unit_from_bits(sobol_bits(index, 0)), unit_from_bits(sobol_bits(index, 1)),
+                    dims == 3 ? unit_from_bits(sobol_bits(index, 2)) : 0.0};
+        }
+      },
+      ConstructedPattern::Scrambling::Owen, r);
 }
 
 }  // namespace shutter

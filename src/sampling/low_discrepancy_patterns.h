@@ -16,7 +16,7 @@ namespace shutter {
 //   halton                  (g₂(i), g₃(i)), 3D adds g₅(i); progressive
 //   larcher-pillichshammer  (i/N, LP₂(i)), 3D adds g₃(i); LP₂ is g₂ with XOR for addition
 //   sobol                   the first three Sobol' dimensions (Joe–Kuo); progressive
-class ConstructedPattern final : public Pattern {
+class ConstructedPattern final : public BasicPattern {
  public:
   // Writes the raw first out.size() points of the construction.
   using Construction = std::function<void(std::span<SamplePoint>)>;
@@ -25,15 +25,9 @@ class ConstructedPattern final : public Pattern {
   ConstructedPattern(std::string name, int dims, PatternTraits traits, Construction construction,
                      Scrambling scrambling, Randomization randomization);
 
-  std::string name() const override { return name_; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return traits_; }
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
  private:
-  std::string name_;
-  int dims_;
-  PatternTraits traits_;
   Scrambling scrambling_;
   Randomization randomization_;
   PrecomputedSets raw_;

@@ -32,4 +32,20 @@ class Pattern {
   virtual std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const = 0;
 };
 
+// The common case: a pattern whose name, dimension count and traits are fixed when it is made.
+class BasicPattern : public Pattern {
+ public:
+  BasicPattern(std::string name, int dims, PatternTraits traits)
+      : name_(std::move(name)), dims_(dims), traits_(traits) {}
+
+  std::string name() const override { return name_; }
+  int dimensions() const override { return dims_; }
+  PatternTraits traits() const override { return traits_; }
+
+ protected:
+  std::string name_;
+  int dims_;
+  PatternTraits traits_;
+};
+
 }  // namespace shutter

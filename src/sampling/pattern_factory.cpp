@@ -12,10 +12,18 @@
 namespace shutter {
 
 const std::vector<std::string>& pattern_names() {
-  static const std::vector<std::string> names = {
-      "regular",      "random",         "jittered",   "semi-jittered",
-      "n-rooks",      "multi-jittered", "poisson-disk", "best-candidate",
-      "hammersley",   "halton",         "larcher-pillichshammer", "sobol"};
+  static const std::vector<std::string> names = {"regular",
+                                                 "random",
+                                                 "jittered",
+                                                 "semi-jittered",
+                                                 "n-rooks",
+                                                 "multi-jittered",
+                                                 "poisson-disk",
+                                                 "best-candidate",
+                                                 "hammersley",
+                                                 "halton",
+                                                 "larcher-pillichshammer",
+                                                 "sobol"};
   return names;
 }
 
@@ -42,8 +50,8 @@ std::unique_ptr<Pattern> make_base(const PatternSpec& spec, int dims) {
     if (!(spec.poisson_time_scale > 0 && spec.poisson_time_scale <= 100)) {
       throw InputError("poisson-disk: the time scale must be in (0, 100]");
     }
-    return std::make_unique<PoissonDiskPattern>(dims, spec.poisson_radius,
-                                                spec.poisson_time_scale, r);
+    return std::make_unique<PoissonDiskPattern>(dims, spec.poisson_radius, spec.poisson_time_scale,
+                                                r);
   }
   if (n == "best-candidate") {
     if (spec.best_candidate_quality < 1 || spec.best_candidate_quality > 1000) {

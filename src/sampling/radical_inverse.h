@@ -27,6 +27,8 @@ constexpr std::uint32_t larcher_pillichshammer_bits(std::uint32_t n) {
 }
 
 // A 32-bit fraction as a double in [0, 1).
-constexpr double unit_from_bits(std::uint32_t bits) { return bits * 0x1.0p-32; }
+constexpr double unit_from_bits(std::uint32_t bits) {
+  return bits * 0x1.0p-32;
+}
 
 }  // namespace shutter

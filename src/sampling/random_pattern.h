@@ -5,17 +5,10 @@
 namespace shutter {
 
 // Independent uniform points: the lecture's "random" sampling, with its clusters and noise.
-class RandomPattern final : public Pattern {
+class RandomPattern final : public BasicPattern {
  public:
-  explicit RandomPattern(int dims) : dims_(dims) {}
-
-  std::string name() const override { return "random"; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.progressive = true}; }
+  explicit RandomPattern(int dims) : BasicPattern("random", dims, {.progressive = true}) {}
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
-
- private:
-  int dims_;
 };
 
 }  // namespace shutter

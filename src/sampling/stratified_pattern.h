@@ -13,21 +13,13 @@ namespace shutter {
 //                  are impossible but a regular residue remains;
 //   jittered       extent 1: the strata cover the domain.
 // In 3D, space and shutter time are stratified jointly: the K×K×K case of DESIGN §2.
-class StratifiedPattern final : public Pattern {
+class StratifiedPattern final : public BasicPattern {
  public:
   StratifiedPattern(std::string name, int dims, double extent)
-      : name_(std::move(name)), dims_(dims), extent_(extent) {}
-
-  std::string name() const override { return name_; }
-  int dimensions() const override { return dims_; }
-  PatternTraits traits() const override { return {.needs_count = true}; }
+      : BasicPattern(std::move(name), dims, {.needs_count = true}), extent_(extent) {}
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
-  double extent() const { return extent_; }
-
  private:
-  std::string name_;
-  int dims_;
   double extent_;
 };
 

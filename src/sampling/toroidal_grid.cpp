@@ -23,8 +23,8 @@ int wrap_index(int i, int n) {
 ToroidalGrid::ToroidalGrid(int dims, std::size_t expected_points, double time_scale)
     : dims_(dims), time_scale_(time_scale) {
   // About one point per cell; but no more cells than a few thousand per axis.
-  const double per_axis = std::pow(static_cast<double>(std::max<std::size_t>(expected_points, 1)),
-                                   1.0 / dims);
+  const double per_axis =
+      std::pow(static_cast<double>(std::max<std::size_t>(expected_points, 1)), 1.0 / dims);
   cells_ = std::clamp(static_cast<int>(per_axis), 1, dims == 2 ? 4096 : 256);
   buckets_.resize(static_cast<std::size_t>(cells_) * cells_ * (dims == 3 ? cells_ : 1));
 }
@@ -69,9 +69,9 @@ double ToroidalGrid::nearest_squared(const SamplePoint& p, double give_up) const
       for (int dy = -r; dy <= r; ++dy) {
         for (int dx = -r; dx <= r; ++dx) {
           if (std::max({std::abs(dx), std::abs(dy), std::abs(dt)}) != r) continue;
-          const auto& bucket = buckets_[cell_of(wrap_index(cx + dx, cells_),
-                                                wrap_index(cy + dy, cells_),
-                                                dims_ == 3 ? wrap_index(ct + dt, cells_) : 0)];
+          const auto& bucket =
+              buckets_[cell_of(wrap_index(cx + dx, cells_), wrap_index(cy + dy, cells_),
+                               dims_ == 3 ? wrap_index(ct + dt, cells_) : 0)];
           for (std::size_t index : bucket) {
             best = std::min(best, distance_squared(p, points_[index]));
             if (best < give_up) return best;
