@@ -85,14 +85,29 @@ TEST_P(EveryPattern, SameKeyGivesSamePointsAndOtherPixelsDiffer) {
   }
 }
 
-TEST_P(EveryPattern, ProgressivePatternsExtendTheirPrefixes) {
-  if (!pattern->traits().progressive) GTEST_SKIP() << "not progressive";
+INSTANTIATE_TEST_SUITE_P(Patterns, EveryPattern, ::testing::ValuesIn(every_variant()),
+                         variant_name);
+
+std::vector<Variant> progressive_variants() {
+  std::vector<Variant> v;
+  for (const Variant& variant : every_variant()) {
+    const auto p =
+        make_pattern({.name = variant.name, .dims = variant.dims, .padded = variant.padded});
+    if (p->traits().progressive) v.push_back(variant);
+  }
+  return v;
+}
+
+class ProgressivePattern : public EveryPattern {};
+
+TEST_P(ProgressivePattern, ExtendsItsPrefixes) {
+  ASSERT_TRUE(pattern->traits().progressive);
   const auto shorter = points_of(*pattern, 100, pixel_key(2, 3, 4, 5));
   const auto longer = points_of(*pattern, 300, pixel_key(2, 3, 4, 5));
   for (std::size_t i = 0; i < shorter.size(); ++i) EXPECT_EQ(shorter[i], longer[i]) << i;
 }
 
-INSTANTIATE_TEST_SUITE_P(Patterns, EveryPattern, ::testing::ValuesIn(every_variant()),
+INSTANTIATE_TEST_SUITE_P(Patterns, ProgressivePattern, ::testing::ValuesIn(progressive_variants()),
                          variant_name);
 
 TEST(PatternTraits, SayWhatEachPatternCanDo) {
