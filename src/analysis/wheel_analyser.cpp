@@ -1,0 +1,67 @@
+#include "analysis/wheel_analyser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "analysis/luminance.h"
+
+namespace shutter {
+
+namespace {
+
+constexpr int angles = 1024;
+constexpr int radii = 8;
+
+// Bilinear luminance at film position (x, y), pixel centres at half-integers, clamped at edges.
+double sample(const Image& image, double x, double y) {
+  const double fx = std::clamp(x - 0.5, 0.0, image.width() - 1.0);
+  const double fy = std::clamp(y - 0.5, 0.0, image.height() - 1.0);
+  const int x0 = std::min(static_cast<int>(fx), std::max(image.width() - 2, 0));
+  const int y0 = std::min(static_cast<int>(fy), std::max(image.height() - 2, 0));
+  const int x1 = std::min(x0 + 1, image.width() - 1), y1 = std::min(y0 + 1, image.height() - 1);
+  const double ax = fx - x0, ay = fy - y0;
+  return (1 - ay) * ((1 - ax) * luminance(image.at(x0, y0)) + ax * luminance(image.at(x1, y0))) +
+         ay * ((1 - ax) * luminance(image.at(x0, y1)) + ax * luminance(image.at(x1, y1)));
+}
+
+}  // namespace
+
+SpokeMeasurement measure_spokes(const Image& frame, const WheelRing& ring) {
+  std::complex<double> harmonic = 0;
+  double mean = 0;
+  for (int r = 0; r < radii; ++r) {
+    const double radius =
+        ring.inner_radius + (ring.outer_radius - ring.inner_radius) * (r + 0.5) / radii;
+    for (int a = 0; a < angles; ++a) {
+      const double phi = 2 * std::numbers::pi * a / angles;
+      // Counter-clockwise on screen: y grows downwards.
+      const double value = sample(frame, ring.center_x + radius * std::cos(phi),
+                                  ring.center_y - radius * std::sin(phi));
+      harmonic += value * std::polar(1.0, -ring.spokes * phi);
+      mean += value;
+    }
+  }
+  SpokeMeasurement m;
+  // For I = a(1 + m cos k(φ − θ)), c_k = a·m·N/2 e^{−ikθ} and c_0 = a·N.
+  m.phase = -std::arg(harmonic) / ring.spokes;
+  m.contrast = mean > 0 ? 2 * std::abs(harmonic) / mean : 0;
+  return m;
+}
+
+WheelMotion WheelTracker::add(const Image& frame) {
+  WheelMotion motion{measure_spokes(frame, ring_), std::nullopt};
+  if (previous_phase_) {
+    const double period = 2 * std::numbers::pi / ring_.spokes;
+    double step = std::remainder(motion.spokes.phase - *previous_phase_, period);
+    if (step <= -0.5 * period) step += period;  // the interval (−π/k, π/k]
+    motion.apparent_speed = step * fps_ / (2 * std::numbers::pi);
+  }
+  previous_phase_ = motion.spokes.phase;
+  return motion;
+}
+
+double contrast_db(double contrast) { return 20 * std::log10(std::max(contrast, 1e-12)); }
+
+}  // namespace shutter

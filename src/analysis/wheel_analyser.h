@@ -1,0 +1,46 @@
+#pragma once
+
+#include <optional>
+
+#include "core/image.h"
+
+namespace shutter {
+
+// Where to look for a wheel's spokes in a frame, in pixels (y down): rings between two radii
+// around the centre, avoiding hub and rim.
+struct WheelRing {
+  double center_x = 0, center_y = 0;
+  double inner_radius = 0, outer_radius = 0;
+  int spokes = 8;
+};
+
+struct SpokeMeasurement {
+  double phase = 0;     // the spoke pattern's angle, radians counter-clockwise, mod 2π/k
+  double contrast = 0;  // |c_k| / c_0 · 2: the modulation depth of the k-th harmonic
+};
+
+// The k-th angular harmonic c_k = Σ I(φ) e^{−ikφ} of luminance sampled on the rings (bilinear,
+// 1024 angles on each of 8 radii), and c_0 = Σ I.
+SpokeMeasurement measure_spokes(const Image& frame, const WheelRing& ring);
+
+// Frame after frame, the apparent rotation: the step of the pattern's phase wrapped to
+// (−π/k, π/k], which is all a sampled sequence can tell about it.
+struct WheelMotion {
+  SpokeMeasurement spokes;
+  std::optional<double> apparent_speed;  // revolutions per second; none for the first frame
+};
+
+class WheelTracker {
+ public:
+  WheelTracker(const WheelRing& ring, double fps) : ring_(ring), fps_(fps) {}
+  WheelMotion add(const Image& frame);
+
+ private:
+  WheelRing ring_;
+  double fps_;
+  std::optional<double> previous_phase_;
+};
+
+double contrast_db(double contrast);
+
+}  // namespace shutter
