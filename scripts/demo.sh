@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and renders the wagon-wheel demonstration into videos/:
-# the wheel through an instantaneous shutter at 1 sample per pixel (it strobes, stops and turns
-# backwards), through a 360° shutter with 16 jittered space-time samples (it blurs, as a camera
-# sees it), and the two side by side.
+# Installs what is missing, builds, and renders the wagon-wheel demonstration into videos/.
+#   wagon_wheel_side_by_side.mp4  instantaneous 1 spp | 360° shutter, 16 jittered space-time spp
+#   wagon_wheel_demo.mp4          four labelled panels with the true and the apparent speed:
+#                                 instantaneous 1 spp; 360° box with regular time samples;
+#                                 360° box with joint jittered space-time samples; a tent shutter
+#                                 over two frame intervals with the same samples
+#   wagon_wheel_speed.png         apparent against true speed, measured on those renders
+#   wagon_wheel_contrast.png      how visible the spokes stay, against the shutters' transfer
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -12,15 +16,37 @@ shutter=build/release/src/shutter
 work=build/demo
 mkdir -p "$work" videos
 scene=scenes/wagon_wheel.toml
+common=(--resolution 640x360 -q)
 
-# Lossless intermediates, so the side-by-side video is encoded once from exact frames.
-"$shutter" render "$scene" --resolution 640x360 --spp 1 --pattern random --shutter-angle 0 \
-  -o "$work/strobing.mkv"
-"$shutter" render "$scene" --resolution 640x360 --spp 16 --pattern jittered --shutter-angle 360 \
-  -o "$work/motion_blur.mkv"
+# Lossless intermediates, so every video is encoded once from exact frames.
+"$shutter" render "$scene" "${common[@]}" --spp 1 --pattern random --shutter-angle 0 \
+  -o "$work/instantaneous.mkv"
+"$shutter" render "$scene" "${common[@]}" --spp 16 --pattern regular --shutter-angle 360 \
+  -o "$work/regular.mkv"
+"$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered --shutter-angle 360 \
+  -o "$work/jittered.mkv"
+"$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered \
+  --shutter-open -0.5 --shutter-close 1.5 --shutter-shape tent -o "$work/tent.mkv"
 
-"$shutter" encode "$work/strobing.mkv" --crf 20 -o videos/wagon_wheel_strobing.mp4
-"$shutter" encode "$work/motion_blur.mkv" --crf 20 -o videos/wagon_wheel_motion_blur.mp4
-"$shutter" montage "$work/strobing.mkv" "$work/motion_blur.mkv" --crf 20 \
+"$shutter" encode "$work/instantaneous.mkv" --crf 20 -o videos/wagon_wheel_strobing.mp4
+"$shutter" encode "$work/jittered.mkv" --crf 20 -o videos/wagon_wheel_motion_blur.mp4
+"$shutter" montage "$work/instantaneous.mkv" "$work/jittered.mkv" --crf 20 \
   -o videos/wagon_wheel_side_by_side.mp4
-ls -l videos/*.mp4
+"$shutter" montage "$work/instantaneous.mkv" "$work/regular.mkv" "$work/jittered.mkv" \
+  "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 \
+  --label "instantaneous shutter, 1 spp" \
+  --label "360 deg box shutter, 16 regular samples" \
+  --label "360 deg box shutter, 16 joint jittered (x,y,t)" \
+  --label "tent shutter over 2 frames, 16 joint jittered" \
+  -o videos/wagon_wheel_demo.mp4
+
+for method in instantaneous regular jittered tent; do
+  "$shutter" analyze wheel "$work/$method.mkv" --scene "$scene" --csv "$work/$method.csv" >/dev/null
+  cp "$work/$method.csv" "videos/wagon_wheel_$method.csv"
+done
+gnuplot -e "dir='$work'; out='videos/wagon_wheel_speed.png'" scripts/plot_wagon_wheel.gp
+# The instantaneous render's mean contrast is the level the shutters' transfer curves start from.
+c0=$(awk -F, 'NR > 1 { s += $6; n++ } END { printf "%.2f", s / n }' "$work/instantaneous.csv")
+gnuplot -e "dir='$work'; out='videos/wagon_wheel_contrast.png'; c0=$c0" \
+  scripts/plot_wagon_wheel_contrast.gp
+ls -l videos/

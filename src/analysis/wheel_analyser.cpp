@@ -6,6 +6,8 @@
 #include <numbers>
 
 #include "analysis/luminance.h"
+#include "core/error.h"
+#include "scene/scene.h"
 
 namespace shutter {
 
@@ -63,5 +65,20 @@ WheelMotion WheelTracker::add(const Image& frame) {
 }
 
 double contrast_db(double contrast) { return 20 * std::log10(std::max(contrast, 1e-12)); }
+
+WheelRing ring_for_wheel(const Scene& scene, std::size_t index, int width, int height) {
+  if (index >= scene.wheels.size()) {
+    throw InputError(scene.source + ": has no wheel[" + std::to_string(index) + "]");
+  }
+  const auto* ortho = std::get_if<OrthographicProjection>(&scene.camera.projection);
+  if (!ortho) throw InputError(scene.source + ": finding a wheel needs an orthographic camera");
+  const WheelDesc& w = scene.wheels[index];
+  const double scale = height / ortho->height;  // pixels per world unit
+  return {.center_x = 0.5 * width + (w.center_x - ortho->center_x) * scale,
+          .center_y = 0.5 * height - (w.center_y - ortho->center_y) * scale,
+          .inner_radius = 1.3 * w.hub_radius * scale,
+          .outer_radius = 0.9 * w.spoke_outer_x() * scale,
+          .spokes = w.spokes};
+}
 
 }  // namespace shutter

@@ -43,4 +43,9 @@ class WheelTracker {
 
 double contrast_db(double contrast);
 
+struct Scene;
+// The ring for wheel `index` of an orthographic scene rendered at width × height: between 1.3
+// hub radii and 0.9 of the spokes' length, clear of hub and rim. Throws InputError otherwise.
+WheelRing ring_for_wheel(const Scene& scene, std::size_t index, int width, int height);
+
 }  // namespace shutter

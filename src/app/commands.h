@@ -14,5 +14,6 @@ void add_montage_command(CLI::App& app, CommandAction& action);
 void add_samples_command(CLI::App& app, CommandAction& action);
 void add_convergence_command(CLI::App& app, CommandAction& action);
 void add_compare_command(CLI::App& app, CommandAction& action);
+void add_analyze_command(CLI::App& app, CommandAction& action);
 
 }  // namespace shutter

@@ -1,10 +1,17 @@
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
 #include <vector>
 
+#include "analysis/temporal_alias.h"
+#include "analysis/wheel_analyser.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/make_sink.h"
+#include "io/text_overlay.h"
+#include "scene/scene_loader.h"
 
 namespace shutter {
 
@@ -12,45 +19,98 @@ namespace {
 
 struct MontageOptions {
   std::vector<std::string> inputs;
+  std::vector<std::string> labels;
+  std::string readout_scene;
+  int columns = 0;
   std::string output;
   double fps = 0;
   int crf = 18;
 };
 
-// Panels left to right, top-aligned, on black.
-Image side_by_side(const std::vector<Image>& panels) {
-  int width = 0, height = 0;
+constexpr Color label_color{1.0f, 0.85f, 0.3f};
+constexpr int label_size = 18;
+
+// Panels in a grid, row by row, each cell as large as the largest panel, on black.
+Image grid(const std::vector<Image>& panels, int columns) {
+  int cell_w = 0, cell_h = 0;
   for (const Image& p : panels) {
-    width += p.width();
-    height = std::max(height, p.height());
+    cell_w = std::max(cell_w, p.width());
+    cell_h = std::max(cell_h, p.height());
   }
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  const int width = columns * cell_w, height = rows * cell_h;
   Image out(width + width % 2, height + height % 2);  // even, for H.264
-  int x0 = 0;
-  for (const Image& p : panels) {
-    for (int y = 0; y < p.height(); ++y) {
-      std::copy(&p.at(0, y), &p.at(0, y) + p.width(), &out.at(x0, y));
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const int x0 = static_cast<int>(i) % columns * cell_w, y0 = static_cast<int>(i) / columns * cell_h;
+    for (int y = 0; y < panels[i].height(); ++y) {
+      std::copy(&panels[i].at(0, y), &panels[i].at(0, y) + panels[i].width(), &out.at(x0, y0 + y));
     }
-    x0 += p.width();
   }
   return out;
 }
 
+// Per panel, what the wheel analyser sees, beside what the scene says.
+class Readout {
+ public:
+  Readout(const std::string& scene_path, std::size_t panels) : scene_(load_scene(scene_path)) {
+    trackers_.resize(panels);
+  }
+  std::string line(std::size_t panel, const Image& image, std::int64_t frame) {
+    auto& tracker = trackers_[panel];
+    if (!tracker) {
+      tracker.emplace(ring_for_wheel(scene_, 0, image.width(), image.height()),
+                      scene_.animation.fps);
+    }
+    const WheelMotion m = tracker->add(image);
+    const WheelDesc& w = scene_.wheels[0];
+    const double fps = scene_.animation.fps;
+    const double speed = w.angular_speed_at(static_cast<double>(frame) / fps) / (2 * M_PI);
+    char text[128];
+    if (m.apparent_speed) {
+      std::snprintf(text, sizeof text, "true %+.2f rev/s   seen %+.2f rev/s   spokes %+.0f dB",
+                    speed, *m.apparent_speed, std::round(contrast_db(m.spokes.contrast)));
+    } else {
+      std::snprintf(text, sizeof text, "true %+.2f rev/s", speed);
+    }
+    return text;
+  }
+
+ private:
+  Scene scene_;
+  std::vector<std::optional<WheelTracker>> trackers_;
+};
+
 void run_montage(const MontageOptions& o) {
+  if (!o.labels.empty() && o.labels.size() != o.inputs.size()) {
+    throw InputError("montage: give one --label per input, or none");
+  }
   std::vector<std::unique_ptr<FrameSource>> sources;
   for (const auto& input : o.inputs) sources.push_back(open_frames(input));
   const double fps = o.fps > 0 ? o.fps : (sources[0]->fps() > 0 ? sources[0]->fps() : 24.0);
+  const int columns = o.columns > 0 ? o.columns : static_cast<int>(sources.size());
+  std::optional<Readout> readout;
+  if (!o.readout_scene.empty()) readout.emplace(o.readout_scene, sources.size());
   std::unique_ptr<FrameSink> sink;
   for (std::int64_t frame = 0;; ++frame) {
     std::vector<Image> panels;
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-      if (auto image = sources[i]->next()) panels.push_back(std::move(*image));
+    for (auto& source : sources) {
+      if (auto image = source->next()) panels.push_back(std::move(*image));
     }
     if (panels.empty()) break;
     if (panels.size() != sources.size()) {
       throw InputError("montage: the inputs have different frame counts (one ended at frame " +
                        std::to_string(frame) + ")");
     }
-    const Image composed = side_by_side(panels);
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+      // Measure before drawing, so the labels never disturb the analyser.
+      const std::string reading = readout ? readout->line(i, panels[i], frame) : "";
+      if (!o.labels.empty()) draw_text(panels[i], 10, 8, o.labels[i], label_size, label_color);
+      if (readout) {
+        draw_text(panels[i], 10, panels[i].height() - label_size - 14, reading, label_size - 2,
+                  {0.9f, 0.9f, 0.9f});
+      }
+    }
+    const Image composed = grid(panels, columns);
     if (!sink) {
       sink = make_sink(o.output, {.width = composed.width(),
                                   .height = composed.height(),
@@ -68,9 +128,14 @@ void run_montage(const MontageOptions& o) {
 void add_montage_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<MontageOptions>();
   CLI::App* cmd = app.add_subcommand("montage", "Put videos or sequences side by side in one video");
-  cmd->add_option("inputs", o->inputs, "Inputs, left to right (videos or frame_%04d patterns)")
+  cmd->add_option("inputs", o->inputs, "Inputs, in reading order (videos or frame_%04d patterns)")
       ->required();
   cmd->add_option("-o,--output", o->output, "Output video or image sequence")->required();
+  cmd->add_option("--label", o->labels, "A caption for each input, in order (repeat it)");
+  cmd->add_option("--columns", o->columns, "Panels per row (default: all in one row)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--readout", o->readout_scene,
+                  "A wheel scene: write its true speed and the speed each panel appears to turn at");
   cmd->add_option("--fps", o->fps, "Frames per second (default: the first input's)")
       ->check(CLI::Range(0.001, 1000.0));
   cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));

@@ -2,6 +2,7 @@
 
 extern "C" {
 #include <libavutil/error.h>
+#include <libavutil/log.h>
 }
 
 #include <stdexcept>
@@ -17,5 +18,7 @@ std::string libav_error_text(int code) {
 void check_libav(int code, const std::string& what) {
   if (code < 0) throw std::runtime_error(what + ": " + libav_error_text(code));
 }
+
+void quiet_libav_logs() { av_log_set_level(AV_LOG_WARNING); }
 
 }  // namespace shutter

@@ -61,6 +61,7 @@ struct VideoReader::State {
 
 VideoReader::VideoReader(const std::string& path) : state_(std::make_unique<State>()) {
   State& s = *state_;
+  quiet_libav_logs();
   s.path = path;
   const int opened = avformat_open_input(&s.format, path.c_str(), nullptr, nullptr);
   if (opened < 0) throw InputError("cannot read video " + path + ": " + libav_error_text(opened));

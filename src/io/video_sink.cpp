@@ -56,6 +56,7 @@ struct VideoSink::State {
 VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSettings& settings)
     : state_(std::make_unique<State>(path, codec)) {
   State& s = *state_;
+  quiet_libav_logs();
   if (codec == VideoCodec::H264 && (settings.width % 2 || settings.height % 2)) {
     throw InputError(path + ": H.264 (yuv420p) needs an even width and height, not " +
                      std::to_string(settings.width) + "x" + std::to_string(settings.height));
