@@ -49,4 +49,25 @@ gnuplot -e "dir='$work'; out='videos/wagon_wheel_speed.png'" scripts/plot_wagon_
 c0=$(awk -F, 'NR > 1 { s += $6; n++ } END { printf "%.2f", s / n }' "$work/instantaneous.csv")
 gnuplot -e "dir='$work'; out='videos/wagon_wheel_contrast.png'; c0=$c0" \
   scripts/plot_wagon_wheel_contrast.gp
+# The picket fence, receding and moving 0.92 of a picket spacing per frame: the same four ways.
+fence=scenes/picket_fence.toml
+labels=(--label "instantaneous shutter, 1 spp"
+        --label "360 deg box shutter, 16 regular samples"
+        --label "360 deg box shutter, 16 joint jittered (x,y,t)"
+        --label "tent shutter over 2 frames, 16 joint jittered")
+"$shutter" render "$fence" "${common[@]}" --spp 1 --pattern random --shutter-angle 0 \
+  -o "$work/fence_instantaneous.mkv"
+"$shutter" render "$fence" "${common[@]}" --spp 16 --pattern regular --shutter-angle 360 \
+  -o "$work/fence_regular.mkv"
+"$shutter" render "$fence" "${common[@]}" --spp 16 --pattern jittered --shutter-angle 360 \
+  -o "$work/fence_jittered.mkv"
+"$shutter" render "$fence" "${common[@]}" --spp 16 --pattern jittered \
+  --shutter-open -0.5 --shutter-close 1.5 --shutter-shape tent -o "$work/fence_tent.mkv"
+"$shutter" montage "$work/fence_instantaneous.mkv" "$work/fence_regular.mkv" \
+  "$work/fence_jittered.mkv" "$work/fence_tent.mkv" --columns 2 "${labels[@]}" --crf 24 \
+  -o videos/picket_fence_demo.mp4
+for method in instantaneous regular jittered tent; do
+  "$shutter" analyze fence "$work/fence_$method.mkv" --window 160,176,320,216 --period 12 \
+    --csv "videos/picket_fence_$method.csv" | tail -1 | sed "s/^/$method: /"
+done
 ls -l videos/

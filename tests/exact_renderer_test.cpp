@@ -111,18 +111,45 @@ TEST(ExactRenderer, OpenShutterMatchesTheRadialTimeAverage) {
 }
 
 // The stated tolerance holds: no pixel at the default 1e-5 strays further than that from a frame
-// integrated a hundred thousand times more tightly, on the fast accelerating wagon wheel.
+// integrated a hundred thousand times more tightly: the fast accelerating wagon wheel, the
+// shipped fence, and a fence whose pickets pass the camera.
+// A fence running past a pinhole camera: pickets straddle the camera's plane, where their
+// projection is unbounded and the renderer estimates their motion.
+const char* const fence_past_the_camera = R"(
+[camera]
+type = "pinhole"
+resolution = [96, 54]
+position = [0.0, 0.9, 2.0]
+look_at = [-1.2, 0.6, -6.0]
+fov = 50
+[animation]
+fps = 24
+frames = 48
+[[fence]]
+pickets = 200
+picket_width = 0.06
+spacing = 0.15
+origin = [-1.3, 0.0, 3.0]
+direction = [0.0, 0.0, -1.0]
+velocity = 3.3
+)";
+
 TEST(ExactRenderer, MeetsItsStatedTolerance) {
-  // Fence frame 5 has pickets straddling the camera's plane; frame 20 has them all in front.
-  for (const auto& [name, frame] : {std::pair{"wagon_wheel", 100}, std::pair{"picket_fence", 5},
-                                    std::pair{"picket_fence", 20}}) {
-    const Scene scene = load_scene(testing::source_path("scenes/" + std::string(name) + ".toml"));
+  struct Case {
+    Scene scene;
+    std::int64_t frame;
+  };
+  const std::vector<Case> cases{
+      {load_scene(testing::source_path("scenes/wagon_wheel.toml")), 100},
+      {load_scene(testing::source_path("scenes/picket_fence.toml")), 20},
+      {parse_scene(fence_past_the_camera, "fence past the camera"), 5}};
+  for (const Case& c : cases) {
     for (double angle : {360.0, 180.0}) {
-      SCOPED_TRACE(name);
+      SCOPED_TRACE(c.scene.source);
       BoxFilter box;
       auto render = [&](double tolerance) {
-        return ExactRenderer(scene, 96, 54, Shutter::from_angle(angle), box, tolerance)
-            .render(frame);
+        return ExactRenderer(c.scene, 96, 54, Shutter::from_angle(angle), box, tolerance)
+            .render(c.frame);
       };
       const Image loose = render(1e-5), tight = render(1e-10);
       double worst = 0;

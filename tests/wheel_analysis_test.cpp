@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "analysis/fence_analyser.h"
 #include "analysis/temporal_alias.h"
@@ -170,7 +173,7 @@ double fence_flicker(double angle, int spp, const std::string& pattern_name) {
                          {.width = 160, .height = 90, .samples_per_pixel = spp, .seed = 2,
                           .shutter = shutter});
   ExactRenderer reference(scene, 160, 90, shutter, box);
-  const FenceWindow window{.x0 = 30, .y0 = 48, .x1 = 60, .y1 = 56, .period = 3};
+  const FenceWindow window{.x0 = 40, .y0 = 44, .x1 = 80, .y1 = 54, .period = 3};
   FenceTracker rendered(window), exact(window);
   double squared = 0;
   const int frames = 12;
@@ -189,6 +192,61 @@ TEST(PicketFence, OpenShutterWithJointSpaceTimeSamplesCutsFlickerTenfold) {
   const double blurred = fence_flicker(360, 256, "jittered");
   EXPECT_GT(strobing, 10 * blurred) << strobing << " vs " << blurred;
   EXPECT_GT(strobing, 0.005);  // it does flicker
+}
+
+}  // namespace
+}  // namespace shutter
+
+namespace shutter {
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// End to end through the command line: render a strobing wheel, analyse it against its scene,
+// and caption it with a live readout.
+TEST(AnalyzeCommand, MeasuresARenderedVideoAgainstItsScene) {
+  testing::TempDir dir;
+  const std::string scene = testing::source_path("scenes/wagon_wheel.toml");
+  auto r = testing::run_shutter("render " + scene +
+                                " --resolution 160x90 --frames 40-47 --spp 1 -q -o " +
+                                (dir / "wheel.mkv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = testing::run_shutter("analyze wheel " + (dir / "wheel.mkv") + " --scene " + scene +
+                           " --first-frame 40 --csv " + (dir / "wheel.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::istringstream csv(read_text(dir / "wheel.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "frame,true_speed,predicted_speed,apparent_speed,contrast,contrast_db");
+  // At 160x90 and one sample per pixel, jagged edges move each step's phase by up to ~0.01
+  // rad (0.04 rev/s); over the steps that averages out.
+  int rows = 0;
+  double error_sum = 0;
+  while (std::getline(csv, line)) {
+    std::istringstream fields(line);
+    std::string frame, truth, predicted, apparent;
+    std::getline(fields, frame, ',');
+    std::getline(fields, truth, ',');
+    std::getline(fields, predicted, ',');
+    std::getline(fields, apparent, ',');
+    EXPECT_EQ(std::stoi(frame), 40 + rows);
+    if (rows++ == 0) continue;  // no step into the first frame
+    EXPECT_NEAR(std::stod(apparent), std::stod(predicted), 0.05) << line;
+    error_sum += std::stod(apparent) - std::stod(predicted);
+  }
+  EXPECT_EQ(rows, 8);
+  EXPECT_LT(std::abs(error_sum / 7), 0.01);
+  r = testing::run_shutter("montage " + (dir / "wheel.mkv") + " " + (dir / "wheel.mkv") +
+                           " --columns 1 --label one --label two --readout " + scene + " -o " +
+                           (dir / "panels_%04d.png"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "panels_0007.png"));
+  r = testing::run_shutter("montage " + (dir / "wheel.mkv") + " --label a --label b -o " +
+                           (dir / "bad.mkv"));
+  EXPECT_EQ(r.status, 2);
 }
 
 }  // namespace
