@@ -18,26 +18,32 @@ mkdir -p "$work" videos
 scene=scenes/wagon_wheel.toml
 common=(--resolution 640x360 -q)
 
+# The four ways every scene is shown: instantaneous at 1 spp; a 360° box shutter with regular
+# samples; the same with joint jittered space-time samples; a tent over two frame intervals.
 # Lossless intermediates, so every video is encoded once from exact frames.
-"$shutter" render "$scene" "${common[@]}" --spp 1 --pattern random --shutter-angle 0 \
-  -o "$work/instantaneous.mkv"
-"$shutter" render "$scene" "${common[@]}" --spp 16 --pattern regular --shutter-angle 360 \
-  -o "$work/regular.mkv"
-"$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered --shutter-angle 360 \
-  -o "$work/jittered.mkv"
-"$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered \
-  --shutter-open -0.5 --shutter-close 1.5 --shutter-shape tent -o "$work/tent.mkv"
+render_four_ways() {  # scene, prefix of the outputs in $work
+  local scene=$1 prefix=$2
+  "$shutter" render "$scene" "${common[@]}" --spp 1 --pattern random --shutter-angle 0 \
+    -o "$work/${prefix}instantaneous.mkv"
+  "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern regular --shutter-angle 360 \
+    -o "$work/${prefix}regular.mkv"
+  "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered --shutter-angle 360 \
+    -o "$work/${prefix}jittered.mkv"
+  "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered \
+    --shutter-open -0.5 --shutter-close 1.5 --shutter-shape tent -o "$work/${prefix}tent.mkv"
+}
+labels=(--label "instantaneous shutter, 1 spp"
+        --label "360 deg box shutter, 16 regular samples"
+        --label "360 deg box shutter, 16 joint jittered (x,y,t)"
+        --label "tent shutter over 2 frames, 16 joint jittered")
 
+render_four_ways "$scene" ""
 "$shutter" encode "$work/instantaneous.mkv" --crf 20 -o videos/wagon_wheel_strobing.mp4
 "$shutter" encode "$work/jittered.mkv" --crf 20 -o videos/wagon_wheel_motion_blur.mp4
 "$shutter" montage "$work/instantaneous.mkv" "$work/jittered.mkv" --crf 20 \
   -o videos/wagon_wheel_side_by_side.mp4
 "$shutter" montage "$work/instantaneous.mkv" "$work/regular.mkv" "$work/jittered.mkv" \
-  "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 \
-  --label "instantaneous shutter, 1 spp" \
-  --label "360 deg box shutter, 16 regular samples" \
-  --label "360 deg box shutter, 16 joint jittered (x,y,t)" \
-  --label "tent shutter over 2 frames, 16 joint jittered" \
+  "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 "${labels[@]}" \
   -o videos/wagon_wheel_demo.mp4
 
 for method in instantaneous regular jittered tent; do
@@ -51,18 +57,7 @@ gnuplot -e "dir='$work'; out='videos/wagon_wheel_contrast.png'; c0=$c0" \
   scripts/plot_wagon_wheel_contrast.gp
 # The picket fence, receding and moving 0.92 of a picket spacing per frame: the same four ways.
 fence=scenes/picket_fence.toml
-labels=(--label "instantaneous shutter, 1 spp"
-        --label "360 deg box shutter, 16 regular samples"
-        --label "360 deg box shutter, 16 joint jittered (x,y,t)"
-        --label "tent shutter over 2 frames, 16 joint jittered")
-"$shutter" render "$fence" "${common[@]}" --spp 1 --pattern random --shutter-angle 0 \
-  -o "$work/fence_instantaneous.mkv"
-"$shutter" render "$fence" "${common[@]}" --spp 16 --pattern regular --shutter-angle 360 \
-  -o "$work/fence_regular.mkv"
-"$shutter" render "$fence" "${common[@]}" --spp 16 --pattern jittered --shutter-angle 360 \
-  -o "$work/fence_jittered.mkv"
-"$shutter" render "$fence" "${common[@]}" --spp 16 --pattern jittered \
-  --shutter-open -0.5 --shutter-close 1.5 --shutter-shape tent -o "$work/fence_tent.mkv"
+render_four_ways "$fence" fence_
 "$shutter" montage "$work/fence_instantaneous.mkv" "$work/fence_regular.mkv" \
   "$work/fence_jittered.mkv" "$work/fence_tent.mkv" --columns 2 "${labels[@]}" --crf 24 \
   -o videos/picket_fence_demo.mp4

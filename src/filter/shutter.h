@@ -27,7 +27,6 @@ class Shutter {
 
   double open() const { return open_; }
   double close() const { return close_; }
-  ShutterShape shape() const { return shape_; }
   bool instantaneous() const { return close_ <= open_; }
 
   // Where in [0, 1] of the open interval a pattern's t falls after importance mapping.

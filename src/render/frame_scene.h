@@ -20,7 +20,6 @@ class FrameScene {
   FrameScene(const FrameScene&) = delete;
   FrameScene& operator=(const FrameScene&) = delete;
 
-  RTCScene get() const { return scene_; }
   // Intersects a packet of 16 rays; `valid` holds -1 for active lanes, 0 for the others.
   void intersect(const int* valid, RTCRayHit16& rays) const;
   // The value of lane `lane` after intersect().
