@@ -4,18 +4,31 @@
 
 namespace shutter {
 
-void render_sequence(const FrameIntegrator& renderer, const FrameRange& range, FrameSink& sink,
-                     const std::function<void(const FrameRecord&)>& observer) {
-  for (std::int64_t frame = range.first; frame <= range.last; ++frame) {
-    FrameRecord record{.frame = frame, .index = frame - range.first};
-    const Image image = renderer.render(frame, &record.render);
+SequenceResult render_sequence(const FrameIntegrator& renderer,
+                               const std::vector<std::int64_t>& frames, FrameSink& sink,
+                               const std::function<void(const FrameRecord&)>& observer,
+                               const std::atomic<int>* stop) {
+  SequenceResult result;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (stop && stop->load()) {
+      result.stopped = true;
+      return result;
+    }
+    FrameRecord record{.frame = frames[i], .index = static_cast<std::int64_t>(i)};
+    const Image image = renderer.render(frames[i], &record.render);
     const auto start = std::chrono::steady_clock::now();
-    sink.write(frame, image);
+    sink.write(frames[i], image);
     record.write_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++result.frames_written;
     if (observer) observer(record);
   }
+  if (stop && stop->load()) {
+    result.stopped = true;
+    return result;
+  }
   sink.finish();
+  return result;
 }
 
 }  // namespace shutter

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <vector>
 
 #include "anim/frame_range.h"
 #include "io/frame_sink.h"
@@ -10,15 +12,24 @@ namespace shutter {
 
 struct FrameRecord {
   std::int64_t frame = 0;
-  std::int64_t index = 0;  // position within the range, from 0
+  std::int64_t index = 0;  // position among the frames being rendered, from 0
   FrameStats render;
   double write_seconds = 0;
 };
 
-// Renders a range of frames in order and streams each to the sink as soon as it is done, so
-// memory holds one frame whatever the length of the sequence. The observer hears of every
-// frame after it is written (progress lines, statistics).
-void render_sequence(const FrameIntegrator& renderer, const FrameRange& range, FrameSink& sink,
-                     const std::function<void(const FrameRecord&)>& observer);
+struct SequenceResult {
+  std::int64_t frames_written = 0;
+  bool stopped = false;  // a stop was requested: the sink was not finished
+};
+
+// Renders frames in order and streams each to the sink as soon as it is done, so memory holds
+// one frame whatever the length of the sequence. The observer hears of every frame after it is
+// written (progress lines, statistics). When `stop` becomes non-zero it stops after the frame in
+// progress and leaves the sink unfinished, which for a video means removed, while every image
+// already written stays complete.
+SequenceResult render_sequence(const FrameIntegrator& renderer,
+                               const std::vector<std::int64_t>& frames, FrameSink& sink,
+                               const std::function<void(const FrameRecord&)>& observer,
+                               const std::atomic<int>* stop = nullptr);
 
 }  // namespace shutter

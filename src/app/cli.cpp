@@ -27,6 +27,9 @@ int run_cli(int argc, char** argv) {
   try {
     action();
     return 0;
+  } catch (const Stopped& e) {
+    std::cerr << "shutter: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const CheckFailed& e) {
     std::cerr << "shutter: " << e.what() << "\n";
     return 3;

@@ -1,6 +1,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -9,6 +10,8 @@
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
 #include "core/error.h"
+#include "app/stop_signals.h"
+#include "io/frame_pattern.h"
 #include "io/make_sink.h"
 #include "io/text_file.h"
 #include "render/embree_device.h"
@@ -42,6 +45,7 @@ struct RenderOptions {
   bool quiet = false;
   std::string stats;
   int crf = 18;
+  bool resume = false;
 };
 
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -79,6 +83,21 @@ Shutter render_shutter(const RenderOptions& o, const Scene& scene) {
   return Shutter(0, angle / 360, shape, o.shutter_ramp);
 }
 
+// The frames of the range, less those already complete on disk when resuming. Files appear only
+// when complete (written under a temporary name, then renamed), so existing means finished.
+std::vector<std::int64_t> frames_to_render(const RenderOptions& o, const FrameRange& range) {
+  const auto pattern = FramePattern::parse(o.output);
+  if (o.resume && !pattern) {
+    throw InputError("--resume needs an image-sequence output such as frame_%04d.exr");
+  }
+  std::vector<std::int64_t> frames;
+  for (std::int64_t f = range.first; f <= range.last; ++f) {
+    if (o.resume && std::filesystem::exists(pattern->path(f))) continue;
+    frames.push_back(f);
+  }
+  return frames;
+}
+
 void run_render(const RenderOptions& o) {
   const Scene scene = load_scene(o.scene);
   RenderSettings settings;
@@ -89,6 +108,7 @@ void run_render(const RenderOptions& o) {
   settings.seed = o.seed;
   settings.shutter = render_shutter(o, scene);
   const FrameRange range = parse_frame_range(o.frames, scene.animation.frames);
+  const std::vector<std::int64_t> frames = frames_to_render(o, range);
   const auto pattern = make_pattern(o.pattern);
   const auto filter = make_filter(o.filter, o.filter_radius);
 
@@ -110,18 +130,30 @@ void run_render(const RenderOptions& o) {
                                    .fps = scene.animation.fps,
                                    .crf = o.crf});
 
-  nlohmann::json frames = nlohmann::json::array();
-  ProgressLine progress(o.quiet, range.count());
+  nlohmann::json frame_stats = nlohmann::json::array();
+  ProgressLine progress(o.quiet, static_cast<std::int64_t>(frames.size()));
   std::uint64_t samples = 0;
   double seconds = 0, tile_seconds = 0, pattern_seconds = 0;
-  render_sequence(*renderer, range, *sink, [&](const FrameRecord& r) {
-    progress.update(r);
-    samples += r.render.samples;
-    seconds += r.render.seconds;
-    tile_seconds += r.render.tile_seconds;
-    pattern_seconds += r.render.pattern_seconds;
-    frames.push_back(frame_json(r));
-  });
+  catch_stop_signals();
+  const SequenceResult result = render_sequence(
+      *renderer, frames, *sink,
+      [&](const FrameRecord& r) {
+        progress.update(r);
+        samples += r.render.samples;
+        seconds += r.render.seconds;
+        tile_seconds += r.render.tile_seconds;
+        pattern_seconds += r.render.pattern_seconds;
+        frame_stats.push_back(frame_json(r));
+      },
+      &stop_signal());
+  if (result.stopped) {
+    const bool sequence = FramePattern::parse(o.output).has_value();
+    throw Stopped(stop_signal().load(),
+                  "stopped by signal " + std::to_string(stop_signal().load()) + " after " +
+                      std::to_string(result.frames_written) + " frames; " +
+                      (sequence ? "the finished frames are complete, --resume renders the rest"
+                                : o.output + " was not written"));
+  }
 
   if (!o.stats.empty()) {
     nlohmann::json stats = {
@@ -138,9 +170,9 @@ void run_render(const RenderOptions& o) {
         {"filter_radius", filter->radius()},
         {"seed", settings.seed},
         {"threads", threads},
-        {"frames", frames},
+        {"frames", frame_stats},
         {"total",
-         {{"frames", range.count()},
+         {{"frames", static_cast<std::int64_t>(frames.size())},
           {"samples", samples},
           {"render_seconds", seconds},
           {"pattern_share", tile_seconds > 0 ? pattern_seconds / tile_seconds : 0},
@@ -194,6 +226,8 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", o->quiet, "No progress line");
+  cmd->add_flag("--resume", o->resume,
+                "Image sequences: skip the frames already complete, render the rest");
   cmd->add_option("--stats", o->stats, "Write per-frame statistics as JSON");
   cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));
   cmd->callback([&action, o] { action = [o] { run_render(*o); }; });

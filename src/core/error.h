@@ -19,4 +19,14 @@ class CheckFailed : public std::runtime_error {
   explicit CheckFailed(const std::string& message) : std::runtime_error(message) {}
 };
 
+// The user stopped the run with a signal: exit status 128 + the signal, as a shell reports it.
+class Stopped : public std::runtime_error {
+ public:
+  Stopped(int signal, const std::string& message) : std::runtime_error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 }  // namespace shutter

@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "io/image_file.h"
+#include "test_support.h"
+
+extern char** environ;
+
+namespace shutter {
+namespace {
+
+// Starts the shutter binary with these arguments and returns its process id.
+pid_t start_shutter(const std::vector<std::string>& arguments) {
+  std::vector<std::string> words{SHUTTER_BINARY};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, SHUTTER_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  return pid;
+}
+
+int exit_status(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::filesystem::path> files_in(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path());
+  return files;
+}
+
+std::size_t count_frames(const std::filesystem::path& dir) {
+  std::size_t n = 0;
+  for (const auto& f : files_in(dir)) n += f.extension() == ".exr";
+  return n;
+}
+
+// About 0.2 s a frame on two cores.
+std::vector<std::string> render_arguments(const std::string& output,
+                                          const std::string& frames = "20-31") {
+  return {"render", testing::source_path("scenes/wagon_wheel.toml"), "--resolution", "96x54",
+          "--spp", "2048", "--shutter-angle", "360", "--frames", frames, "--seed", "4", "-q",
+          "-o", output};
+}
+
+// SIGINT halfway: the finished frames stay complete, nothing partial is left, the exit status
+// says so, and --resume renders the rest into frames bit-identical to an uninterrupted run.
+TEST(Interrupt, SigintKeepsFinishedFramesAndResumeCompletesThemIdentically) {
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "cut");
+  std::filesystem::create_directories(dir.path() / "whole");
+  const std::string cut = (dir.path() / "cut" / "f_%04d.exr").string();
+  const pid_t pid = start_shutter(render_arguments(cut));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_frames(dir.path() / "cut") < 3 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGINT);
+  EXPECT_EQ(exit_status(pid), 128 + SIGINT);
+  const std::size_t done = count_frames(dir.path() / "cut");
+  EXPECT_GE(done, 3u);
+  EXPECT_LT(done, 12u) << "the render finished before it could be interrupted";
+  for (const auto& f : files_in(dir.path() / "cut")) {
+    EXPECT_EQ(f.string().find(".partial"), std::string::npos) << f;
+  }
+
+  auto resume = render_arguments(cut);
+  resume.push_back("--resume");
+  EXPECT_EQ(exit_status(start_shutter(resume)), 0);
+  EXPECT_EQ(count_frames(dir.path() / "cut"), 12u);
+  EXPECT_EQ(exit_status(start_shutter(render_arguments((dir.path() / "whole" / "f_%04d.exr").string()))), 0);
+  for (int f = 20; f < 32; ++f) {
+    char name[16];
+    std::snprintf(name, sizeof name, "f_%04d.exr", f);
+    EXPECT_TRUE(read_image((dir.path() / "cut" / name).string()) ==
+                read_image((dir.path() / "whole" / name).string()))
+        << name;
+  }
+}
+
+TEST(Interrupt, SigtermRemovesAnUnfinishedVideo) {
+  testing::TempDir dir;
+  // 120 frames: long enough to be caught in the middle.
+  const pid_t pid = start_shutter(render_arguments(dir / "out.mkv", "0-119"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(exit_status(pid), 128 + SIGTERM);
+  EXPECT_TRUE(files_in(dir.path()).empty()) << "left behind: " << files_in(dir.path()).front();
+}
+
+TEST(Interrupt, ResumeNeedsAnImageSequence) {
+  testing::TempDir dir;
+  auto arguments = render_arguments(dir / "out.mkv");
+  arguments.push_back("--resume");
+  EXPECT_EQ(exit_status(start_shutter(arguments)), 2);
+}
+
+}  // namespace
+}  // namespace shutter
