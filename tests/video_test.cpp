@@ -148,3 +148,29 @@ TEST(Video, H264RefusesOddSizesWithAClearMessage) {
 
 }  // namespace
 }  // namespace shutter
+
+namespace shutter {
+namespace {
+
+TEST(Outputs, AnUnwritablePathIsAClearErrorForEveryKind) {
+  const std::string scene = testing::source_path("scenes/spinning_wheel.toml");
+  for (const char* out : {"/nonexistent/dir/out.mkv", "/nonexistent/dir/out.mp4",
+                          "/nonexistent/dir/f_%04d.exr", "/nonexistent/dir/f_%04d.png"}) {
+    const auto r = testing::run_shutter("render " + scene + " --resolution 64x36 --frames 0-1 " +
+                                        "--spp 1 -q -o '" + out + "'");
+    EXPECT_EQ(r.status, 2) << out;
+    EXPECT_NE(r.output.find("cannot write /nonexistent/dir/"), std::string::npos) << r.output;
+  }
+}
+
+TEST(Outputs, AnUnknownOutputKindListsTheKnownOnes) {
+  testing::TempDir dir;
+  const auto r = testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
+                                      " -q -o " + (dir / "out.avi"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(".mkv lossless FFV1"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+}  // namespace
+}  // namespace shutter
