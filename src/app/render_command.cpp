@@ -162,7 +162,7 @@ void run_render(const RenderOptions& o) {
         {"resolution", {settings.width, settings.height}},
         {"integrator", o.integrator},
         {"spp", settings.samples_per_pixel},
-        {"pattern", pattern->name()},
+        {"pattern", o.integrator == "exact" ? nlohmann::json() : nlohmann::json(pattern->name())},
         {"shutter_open", settings.shutter.open()},
         {"shutter_close", settings.shutter.close()},
         {"shutter_shape", o.shutter_shape},
