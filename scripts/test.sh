@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every test.
+# Installs what is missing, builds, and runs every test: once optimised (build/release), then
+# again under AddressSanitizer and UndefinedBehaviorSanitizer (build/sanitize), where any report
+# (memory error, leak, undefined behaviour) fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
 scripts/build.sh
 ctest --preset release -j "$(nproc)"
+
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize -j "$(nproc)"
+ctest --preset sanitize -j "$(nproc)"
