@@ -5,6 +5,7 @@
 
 #include "render/frame_scene.h"
 #include "render/scene_geometry.h"
+#include "scene/camera.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -138,6 +139,34 @@ TEST(FenceGeometry, PicketsTranslateWithTheirVelocity) {
   const SampleValue b = probe(at_quarter, 1.55, 0.5);  // moved by 0.5: picket 2 is at 1.5
   EXPECT_EQ(b.object, pickets);
   EXPECT_EQ(b.signature, 2u);
+}
+
+}  // namespace
+}  // namespace shutter
+
+namespace shutter {
+namespace {
+
+// project() is the inverse of ray(): a point along the ray of film position (fx, fy) at time t
+// lands back on (fx, fy). Both kinds of camera, moving, at a resolution other than the scene's.
+TEST(Camera, ProjectInvertsRay) {
+  CameraDesc pinhole{.projection = PinholeProjection{.position = {0.3, 0.9, 2}, .look_at = {-6, 0.6, -4},
+                                                      .fov_degrees = 50},
+                     .velocity = {0.2, 0, -1}};
+  CameraDesc ortho{.projection = OrthographicProjection{.center_x = 0.4, .center_y = -0.2, .height = 2.4},
+                   .velocity = {0.5, -0.25, 0}};
+  for (const CameraDesc* desc : {&pinhole, &ortho}) {
+    const Camera camera(*desc, 320, 200);
+    for (double t : {0.0, 0.7}) {
+      for (auto [fx, fy] : {std::pair{0.0, 0.0}, std::pair{160.5, 100.25}, std::pair{319.0, 13.0}}) {
+        const Ray r = camera.ray(fx, fy, t);
+        const Point2 back = camera.project(r.origin + r.direction * 3.7, t);
+        EXPECT_NEAR(back.x, fx, 1e-9);
+        EXPECT_NEAR(back.y, fy, 1e-9);
+      }
+    }
+  }
+  EXPECT_DOUBLE_EQ(Camera(ortho, 320, 200).pixels_per_unit(), 200 / 2.4);
 }
 
 }  // namespace

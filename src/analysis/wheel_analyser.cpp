@@ -7,7 +7,7 @@
 
 #include "analysis/luminance.h"
 #include "core/error.h"
-#include "scene/scene.h"
+#include "scene/camera.h"
 
 namespace shutter {
 
@@ -64,18 +64,23 @@ WheelMotion WheelTracker::add(const Image& frame) {
   return motion;
 }
 
-double contrast_db(double contrast) { return 20 * std::log10(std::max(contrast, 1e-12)); }
+double contrast_db(double contrast) {
+  return 20 * std::log10(std::max(contrast, 1e-12));
+}
 
 WheelRing ring_for_wheel(const Scene& scene, std::size_t index, int width, int height) {
   if (index >= scene.wheels.size()) {
     throw InputError(scene.source + ": has no wheel[" + std::to_string(index) + "]");
   }
-  const auto* ortho = std::get_if<OrthographicProjection>(&scene.camera.projection);
-  if (!ortho) throw InputError(scene.source + ": finding a wheel needs an orthographic camera");
+  const Camera camera(scene.camera, width, height);
+  if (!camera.orthographic()) {
+    throw InputError(scene.source + ": finding a wheel needs an orthographic camera");
+  }
   const WheelDesc& w = scene.wheels[index];
-  const double scale = height / ortho->height;  // pixels per world unit
-  return {.center_x = 0.5 * width + (w.center_x - ortho->center_x) * scale,
-          .center_y = 0.5 * height - (w.center_y - ortho->center_y) * scale,
+  const Point2 centre = camera.project({w.center_x, w.center_y, 0}, 0);
+  const double scale = camera.pixels_per_unit();
+  return {.center_x = centre.x,
+          .center_y = centre.y,
           .inner_radius = 1.3 * w.hub_radius * scale,
           .outer_radius = 0.9 * w.spoke_outer_x() * scale,
           .spokes = w.spokes};

@@ -2,11 +2,9 @@
 
 #include <span>
 
-namespace shutter {
+#include "core/point2.h"
 
-struct Point2 {
-  double x = 0, y = 0;
-};
+namespace shutter {
 
 struct Box2 {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "render/adaptive_simpson.h"
 #include "render/exact_area.h"
+#include "scene/camera.h"
 
 namespace shutter {
 
@@ -21,75 +22,25 @@ constexpr double two_pi = 2 * std::numbers::pi;
 // Points nearer the pinhole than this (along the view axis) are clipped away.
 constexpr double near_distance = 1e-6;
 
-// Where world points land on the film (pixels, y down) at a time: the camera's mapping.
-class FilmProjection {
- public:
-  FilmProjection(const CameraDesc& camera, int width, int height)
-      : camera_(camera), width_(width), height_(height) {
-    if (const auto* p = std::get_if<PinholeProjection>(&camera.projection)) {
-      forward_ = normalize(p->look_at - p->position);
-      right_ = normalize(cross(forward_, p->up));
-      up_ = cross(right_, forward_);
-      half_height_ = std::tan(0.5 * p->fov_degrees * std::numbers::pi / 180.0);
-    }
+// A planar convex quadrilateral on the film: projected, after clipping away what lies behind
+// a pinhole camera. Returns the number of film vertices written to out (0 when all is behind).
+std::size_t film_polygon(const Camera& camera, const std::array<Vec3, 4>& corners, double time,
+                         std::array<Point2, 8>& out) {
+  if (camera.orthographic()) {
+    for (std::size_t i = 0; i < 4; ++i) out[i] = camera.project(corners[i], time);
+    return 4;
   }
-
-  bool orthographic() const {
-    return std::holds_alternative<OrthographicProjection>(camera_.projection);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vec3& p = corners[i];
+    const Vec3& q = corners[(i + 1) % 4];
+    const double dp = camera.depth(p, time) - near_distance;
+    const double dq = camera.depth(q, time) - near_distance;
+    if (dp >= 0) out[n++] = camera.project(p, time);
+    if ((dp >= 0) != (dq >= 0)) out[n++] = camera.project(p + (q - p) * (dp / (dp - dq)), time);
   }
-  // Pixels per world unit of the orthographic camera.
-  double scale() const {
-    return height_ / std::get<OrthographicProjection>(camera_.projection).height;
-  }
-
-  Point2 orthographic_point(double x, double y, double time) const {
-    const auto& o = std::get<OrthographicProjection>(camera_.projection);
-    const double cx = o.center_x + camera_.velocity.x * time;
-    const double cy = o.center_y + camera_.velocity.y * time;
-    return {0.5 * width_ + (x - cx) * scale(), 0.5 * height_ - (y - cy) * scale()};
-  }
-
-  // Camera-space depth along the view axis, and the film point of a point in front.
-  double depth(const Vec3& p, double time) const {
-    const auto& c = std::get<PinholeProjection>(camera_.projection);
-    return dot(p - (c.position + camera_.velocity * time), forward_);
-  }
-  Point2 pinhole_point(const Vec3& p, double time) const {
-    const auto& c = std::get<PinholeProjection>(camera_.projection);
-    const Vec3 d = p - (c.position + camera_.velocity * time);
-    const double z = dot(d, forward_);
-    const double aspect = static_cast<double>(width_) / height_;
-    const double sx = dot(d, right_) / (z * half_height_ * aspect);
-    const double sy = dot(d, up_) / (z * half_height_);
-    return {0.5 * width_ * (sx + 1), 0.5 * height_ * (1 - sy)};
-  }
-
-  // A planar convex polygon on the film: projected (after near-plane clipping for the pinhole).
-  // Returns the number of film vertices written to out (0 when it is wholly behind).
-  std::size_t polygon(const std::array<Vec3, 4>& corners, double time,
-                      std::array<Point2, 8>& out) const {
-    if (orthographic()) {
-      for (std::size_t i = 0; i < 4; ++i)
-        out[i] = orthographic_point(corners[i].x, corners[i].y, time);
-      return 4;
-    }
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < 4; ++i) {
-      const Vec3& p = corners[i];
-      const Vec3& q = corners[(i + 1) % 4];
-      const double dp = depth(p, time) - near_distance, dq = depth(q, time) - near_distance;
-      if (dp >= 0) out[n++] = pinhole_point(p, time);
-      if ((dp >= 0) != (dq >= 0)) out[n++] = pinhole_point(p + (q - p) * (dp / (dp - dq)), time);
-    }
-    return n;
-  }
-
- private:
-  const CameraDesc& camera_;
-  int width_, height_;
-  Vec3 forward_, right_, up_;
-  double half_height_ = 1;
-};
+  return n;
+}
 
 std::array<Vec3, 4> picket_corners(const FenceDesc& f, int index, double time) {
   const Vec3 base = f.origin + f.direction * (index * f.spacing + f.velocity * time);
@@ -109,8 +60,8 @@ struct PicketReach {
 // its end positions, whose projection lies in the hull of the projected corners. Straddling the
 // camera's plane, it can project anywhere: the whole film, and a motion estimated from the
 // corners that stay in front, with a margin (tests check frames where this happens).
-std::optional<PicketReach> picket_reach(const FenceDesc& fence, int index,
-                                        const FilmProjection& film, double open, double close) {
+std::optional<PicketReach> picket_reach(const FenceDesc& fence, int index, const Camera& film,
+                                        double open, double close) {
   const std::array<std::array<Vec3, 4>, 2> corners{picket_corners(fence, index, open),
                                                    picket_corners(fence, index, close)};
   const std::array<double, 2> times{open, close};
@@ -123,11 +74,7 @@ std::optional<PicketReach> picket_reach(const FenceDesc& fence, int index,
     }
   }
   if (in_front == 0) return std::nullopt;
-  auto project = [&](int e, int k) {
-    return film.orthographic()
-               ? film.orthographic_point(corners[e][k].x, corners[e][k].y, times[e])
-               : film.pinhole_point(corners[e][k], times[e]);
-  };
+  auto project = [&](int e, int k) { return film.project(corners[e][k], times[e]); };
   double motion = 0;
   for (int k = 0; k < 4; ++k) {
     if (!front[0][k] || !front[1][k]) continue;
@@ -151,13 +98,13 @@ std::optional<PicketReach> picket_reach(const FenceDesc& fence, int index,
 }
 
 // Spoke `index` of a wheel turned to `angle`, on the film.
-std::array<Point2, 4> spoke_on_film(const WheelDesc& w, double angle, int index,
-                                    const FilmProjection& film, double time) {
+std::array<Point2, 4> spoke_on_film(const WheelDesc& w, double angle, int index, const Camera& film,
+                                    double time) {
   const double a = angle + two_pi * index / w.spokes;
   const double c = std::cos(a), s = std::sin(a), half = 0.5 * w.spoke_width;
   const double x0 = w.hub_radius, x1 = w.spoke_outer_x();
   auto at = [&](double x, double y) {
-    return film.orthographic_point(w.center_x + c * x - s * y, w.center_y + s * x + c * y, time);
+    return film.project({w.center_x + c * x - s * y, w.center_y + s * x + c * y, 0}, time);
   };
   return {at(x0, -half), at(x1, -half), at(x1, half), at(x0, half)};
 }
@@ -203,7 +150,7 @@ ExactRenderer::ExactRenderer(const Scene& scene, int width, int height, const Sh
 
 Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const auto start = std::chrono::steady_clock::now();
-  const FilmProjection film(scene_.camera, width_, height_);
+  const Camera film(scene_.camera, width_, height_);
   const double duration = scene_.frame_duration();
   const double frame_time = static_cast<double>(frame) * duration;
   const double open = shutter_.time_at(0, frame_time, duration);
@@ -251,8 +198,8 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
       for (const WheelDesc& w : scene_.wheels) {
         // Hub and rim look the same however the wheel turns; only a moving camera moves them.
         auto circles = [&](double t) {
-          const Point2 c = film.orthographic_point(w.center_x, w.center_y, t);
-          const double s = film.scale();
+          const Point2 c = film.project({w.center_x, w.center_y, 0}, t);
+          const double s = film.pixels_per_unit();
           return std::array<double, 3>{disk_box_area(c.x, c.y, w.hub_radius * s, pixel),
                                        disk_box_area(c.x, c.y, w.radius * s, pixel),
                                        disk_box_area(c.x, c.y, w.rim_inner_radius() * s, pixel)};
@@ -262,7 +209,7 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
           add(w.hub_color, a[0] / pixel_area);
           add(w.rim_color, (a[1] - a[2]) / pixel_area);
         } else {
-          const double motion = camera_speed * span * film.scale();
+          const double motion = camera_speed * span * film.pixels_per_unit();
           auto hub = [&](double t) { return circles(t)[0]; };
           auto rim = [&](double t) {
             const auto a = circles(t);
@@ -273,8 +220,8 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
         }
 
         // Spokes: only those whose angle comes near the pixel's, as seen from the wheel centre.
-        const Point2 centre = film.orthographic_point(w.center_x, w.center_y, open);
-        const double s = film.scale();
+        const Point2 centre = film.project({w.center_x, w.center_y, 0}, open);
+        const double s = film.pixels_per_unit();
         const double camera_motion = camera_speed * span * s;
         const double dx = px + 0.5 - centre.x, dy = centre.y - (py + 0.5);  // y up, as in the world
         const double rho = std::hypot(dx, dy),
@@ -338,7 +285,7 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
         for (int i : candidates) {
           auto coverage = [&](double t) {
             std::array<Point2, 8> poly{};
-            const std::size_t n = film.polygon(picket_corners(fence, i, t), t, poly);
+            const std::size_t n = film_polygon(film, picket_corners(fence, i, t), t, poly);
             return convex_polygon_box_area(std::span<const Point2>(poly.data(), n), pixel);
           };
           area += over_shutter(coverage, pickets[f][i]->crossings,

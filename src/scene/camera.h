@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/point2.h"
 #include "core/vec3.h"
 #include "scene/scene.h"
 
@@ -11,18 +12,51 @@ struct Ray {
 };
 
 // Maps film positions (pixels, y down, (0, 0) the top-left corner of the image) at a time to
-// world rays. The resolution may differ from the scene's: the vertical extent (orthographic
-// height or pinhole field of view) is kept and the width follows the aspect ratio.
+// world rays, and world points back to the film: the sampled renderer, the exact reference and
+// the analysers share this one mapping. The resolution may differ from the scene's: the
+// vertical extent (orthographic height or pinhole field of view) is kept and the width follows
+// the aspect ratio.
 class Camera {
  public:
   Camera(const CameraDesc& desc, int width, int height);
   Ray ray(double film_x, double film_y, double time) const;
+
+  bool orthographic() const { return orthographic_; }
+  // Orthographic cameras: pixels per world unit.
+  double pixels_per_unit() const;
+  // Pinhole cameras: how far p lies in front of the pinhole, along the view axis, at `time`.
+  // Inline, with project(): the exact integrator calls them in its innermost loop.
+  double depth(const Vec3& p, double time) const {
+    const auto& c = std::get<PinholeProjection>(desc_.projection);
+    return dot(p - (c.position + desc_.velocity * time), forward_);
+  }
+  // Where world point p lands on the film at `time`: the inverse of ray(). The orthographic
+  // camera ignores z; for the pinhole, p must lie in front (depth > 0).
+  Point2 project(const Vec3& p, double time) const {
+    const Vec3 shift = desc_.velocity * time;
+    if (orthographic_) {
+      const auto& o = std::get<OrthographicProjection>(desc_.projection);
+      return {half_width_px_ + (p.x - shift.x - o.center_x) * pixels_per_unit_,
+              half_height_px_ - (p.y - shift.y - o.center_y) * pixels_per_unit_};
+    }
+    // ray() leaves d = forward + right·sx + up·sy, with right and up scaled to the film.
+    const auto& c = std::get<PinholeProjection>(desc_.projection);
+    const Vec3 d = p - (c.position + shift);
+    const double inverse_z = 1.0 / dot(d, forward_);
+    const double sx = dot(d, right_) * inverse_z * inverse_right_squared_;
+    const double sy = dot(d, up_) * inverse_z * inverse_up_squared_;
+    return {half_width_px_ * (sx + 1.0), half_height_px_ * (1.0 - sy)};
+  }
 
  private:
   CameraDesc desc_;
   bool orthographic_;
   double inv_width_, inv_height_, aspect_;
   Vec3 right_, up_, forward_;  // pinhole basis, scaled to the film at unit distance
+  // For project(), which the exact integrator calls in its inner loop: half the film in
+  // pixels, the orthographic pixels per world unit, and the pinhole basis' inverse squares.
+  double half_width_px_, half_height_px_, pixels_per_unit_ = 0;
+  double inverse_right_squared_ = 0, inverse_up_squared_ = 0;
 };
 
 }  // namespace shutter
