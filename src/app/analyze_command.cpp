@@ -5,6 +5,7 @@
 #include "analysis/temporal_alias.h"
 #include "analysis/wheel_analyser.h"
 #include "app/commands.h"
+#include "app/number_list.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/text_file.h"
@@ -28,16 +29,6 @@ struct AnalyzeOptions {
   std::string csv;
 };
 
-template <class... T>
-void parse_numbers(const std::string& option, const std::string& text, T*... out) {
-  std::istringstream in(text);
-  char comma;
-  bool ok = true, first = true;
-  ((ok = ok && (first || (in >> comma && comma == ',')) && (in >> *out), first = false), ...);
-  if (!ok || !in.eof()) throw InputError(option + " " + text + ": expected " +
-                                         std::to_string(sizeof...(T)) + " comma-separated numbers");
-}
-
 void run_wheel(const AnalyzeOptions& o) {
   auto frames = open_frames(o.input);
   auto first = frames->next();
@@ -56,8 +47,9 @@ void run_wheel(const AnalyzeOptions& o) {
     ring.inner_radius = o.inner > 0 ? o.inner : 0.3 * o.radius;
     ring.spokes = o.spokes;
   }
-  const double fps = o.fps > 0 ? o.fps : scene ? scene->animation.fps
-                                               : (frames->fps() > 0 ? frames->fps() : 24);
+  const double fps = o.fps > 0 ? o.fps
+                     : scene   ? scene->animation.fps
+                               : (frames->fps() > 0 ? frames->fps() : 24);
   WheelTracker tracker(ring, fps);
   std::ostringstream csv;
   csv << "frame,true_speed,predicted_speed,apparent_speed,contrast,contrast_db\n";
@@ -72,7 +64,7 @@ void run_wheel(const AnalyzeOptions& o) {
       // (at the frame itself for the first).
       const double t = (static_cast<double>(frame) - (m.apparent_speed ? 0.5 : 0.0)) / fps;
       const WheelDesc& w = scene->wheels[o.wheel];
-      const double speed = w.angular_speed_at(t) / (2 * M_PI);
+      const double speed = w.speed_at(t);
       truth = std::to_string(speed);
       predicted = std::to_string(apparent_wheel_speed(speed, w.spokes, fps));
     }
@@ -80,8 +72,8 @@ void run_wheel(const AnalyzeOptions& o) {
     std::printf("%6lld %10s %10s %10s %10.2f\n", static_cast<long long>(frame),
                 truth.substr(0, 8).c_str(), predicted.substr(0, 8).c_str(),
                 apparent.substr(0, 8).c_str(), contrast_db(m.spokes.contrast));
-    csv << frame << "," << truth << "," << predicted << "," << apparent << ","
-        << m.spokes.contrast << "," << contrast_db(m.spokes.contrast) << "\n";
+    csv << frame << "," << truth << "," << predicted << "," << apparent << "," << m.spokes.contrast
+        << "," << contrast_db(m.spokes.contrast) << "\n";
   }
   if (!o.csv.empty()) write_text_file(o.csv, csv.str());
 }
@@ -106,7 +98,9 @@ void run_fence(const AnalyzeOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw InputError("analyze fence: --window " + o.window + ": " + e.what());
     }
-    auto text = [](const std::optional<double>& v) { return v ? std::to_string(*v) : std::string(); };
+    auto text = [](const std::optional<double>& v) {
+      return v ? std::to_string(*v) : std::string();
+    };
     std::printf("%6lld %10.5f %12s %12s\n", static_cast<long long>(frame), m.mean,
                 text(m.apparent_shift).c_str(), text(m.mean_change).c_str());
     csv << frame << "," << m.mean << "," << text(m.apparent_shift) << "," << text(m.mean_change)

@@ -64,7 +64,7 @@ class Readout {
     const WheelMotion m = tracker->add(image);
     const WheelDesc& w = scene_.wheels[0];
     const double fps = scene_.animation.fps;
-    const double speed = w.angular_speed_at(static_cast<double>(frame) / fps) / (2 * M_PI);
+    const double speed = w.speed_at(static_cast<double>(frame) / fps);
     char text[128];
     if (m.apparent_speed) {
       std::snprintf(text, sizeof text, "true %+.2f rev/s   seen %+.2f rev/s   spokes %+.0f dB",

@@ -6,6 +6,7 @@
 
 #include "analysis/power_spectrum.h"
 #include "app/commands.h"
+#include "app/number_list.h"
 #include "app/pattern_options.h"
 #include "core/error.h"
 #include "core/hash.h"
@@ -68,7 +69,7 @@ void draw_spectrum(Image& image, int x0, int y0, const PowerSpectrum& s) {
       for (int y = 0; y < cell; ++y) {
         for (int x = 0; x < cell; ++x) {
           image.at(x0 + (fx + s.radius) * cell + x, y0 + (s.radius - fy) * cell + y) = {grey, grey,
-                                                                                      grey};
+                                                                                        grey};
         }
       }
     }
@@ -77,10 +78,7 @@ void draw_spectrum(Image& image, int x0, int y0, const PowerSpectrum& s) {
 
 void run_samples(const SamplesOptions& o) {
   int px = 0, py = 0;
-  char comma = 0, extra = 0;
-  if (std::sscanf(o.pixel.c_str(), "%d%c%d%c", &px, &comma, &py, &extra) != 3 || comma != ',') {
-    throw InputError("--pixel " + o.pixel + ": expected X,Y");
-  }
+  parse_numbers("--pixel", o.pixel, &px, &py);
   PatternSpec spec = o.pattern;
   spec.randomized = !o.raw;
   const auto pattern = make_pattern(spec);
@@ -88,8 +86,8 @@ void run_samples(const SamplesOptions& o) {
   const std::size_t placed = pattern->generate(pixel_key(o.seed, 0, px, py), points);
   points.resize(placed);
   if (placed < o.n) {
-    std::fprintf(stderr, "shutter: %s placed %zu of %zu points\n", pattern->name().c_str(),
-                 placed, o.n);
+    std::fprintf(stderr, "shutter: %s placed %zu of %zu points\n", pattern->name().c_str(), placed,
+                 o.n);
   }
   const std::string ext = std::filesystem::path(o.output).extension().string();
   const bool three = pattern->dimensions() == 3;
@@ -120,9 +118,11 @@ void run_samples(const SamplesOptions& o) {
     draw_text(image, 2 * margin + panel, 4, "x-t", 16, {0, 0, 0});
   }
   const int sx = margin + (panels - 1) * (panel + margin);
-  draw_spectrum(image, sx, top, power_spectrum(*pattern, o.n, spectrum_radius, spectrum_sets, o.seed));
-  draw_text(image, sx, 4, "power spectrum of x-y, mean of " + std::to_string(spectrum_sets) + " pixels",
-            16, {0, 0, 0});
+  draw_spectrum(image, sx, top,
+                power_spectrum(*pattern, o.n, spectrum_radius, spectrum_sets, o.seed));
+  draw_text(image, sx, 4,
+            "power spectrum of x-y, mean of " + std::to_string(spectrum_sets) + " pixels", 16,
+            {0, 0, 0});
   write_image(o.output, image);
 }
 

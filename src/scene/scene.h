@@ -62,7 +62,8 @@ struct WheelDesc {
   double spoke_outer_x() const;
   // Rotation angle in radians at time t (seconds), the integral of the speed ramp.
   double angle_at(double t) const;
-  // Angular speed in radians per second at time t.
+  // Speed in revolutions per second at time t, and the same in radians per second.
+  double speed_at(double t) const;
   double angular_speed_at(double t) const;
 };
 

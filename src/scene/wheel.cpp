@@ -17,8 +17,12 @@ double WheelDesc::angle_at(double t) const {
   return phase_degrees * std::numbers::pi / 180.0 + 2.0 * std::numbers::pi * revolutions;
 }
 
+double WheelDesc::speed_at(double t) const {
+  return speed_start + (speed_end - speed_start) * t / duration;
+}
+
 double WheelDesc::angular_speed_at(double t) const {
-  return 2.0 * std::numbers::pi * (speed_start + (speed_end - speed_start) * t / duration);
+  return 2.0 * std::numbers::pi * speed_at(t);
 }
 
 }  // namespace shutter
