@@ -1,8 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB SHUTTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(APPEND SHUTTER_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+file(GLOB SHUTTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(shutter_tests ${SHUTTER_TEST_SOURCES})
 target_link_libraries(shutter_tests PRIVATE shutter_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(shutter_tests PRIVATE

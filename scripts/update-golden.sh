@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Regenerates the regression goldens in tests/golden/ from tests/golden/cases.txt, and shows
+# what changed: for every case, the per-frame RMSE of the new frames against the old ones.
+# The only way goldens change; the tests never write them. Usage: scripts/update-golden.sh [NAME...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh >/dev/null
+shutter=build/release/src/shutter
+staging=$(mktemp -d)
+trap 'rm -rf "$staging"' EXIT
+
+while read -r name scene frames spp angle _; do
+  [[ -z "$name" || "$name" == \#* ]] && continue
+  if [[ $# -gt 0 && ! " $* " =~ " $name " ]]; then continue; fi
+  mkdir -p "$staging/$name"
+  "$shutter" render "scenes/$scene.toml" --resolution 96x54 --frames "$frames" --spp "$spp" \
+    --shutter-angle "$angle" --pattern jittered --seed 1 -q -o "$staging/$name/frame_%04d.exr"
+  golden="tests/golden/$name"
+  if [[ -d "$golden" ]]; then
+    echo "== $name: new frames against the old goldens"
+    "$shutter" compare "$staging/$name/frame_%04d.exr" "$golden/frame_%04d.exr" || true
+  else
+    echo "== $name: new"
+  fi
+  rm -rf "$golden"
+  mv "$staging/$name" "$golden"
+done < tests/golden/cases.txt
+echo "goldens written to tests/golden/; review with git diff --stat tests/golden before committing"
