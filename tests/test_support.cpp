@@ -23,8 +23,8 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
-CommandResult run_shutter(const std::string& arguments) {
-  const std::string command = std::string(SHUTTER_BINARY) + " " + arguments + " 2>&1";
+CommandResult run_shutter(const std::string& arguments, const std::string& setup) {
+  const std::string command = setup + " exec " + SHUTTER_BINARY + " " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run " + command);
   CommandResult result;

@@ -28,8 +28,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the shutter binary with `arguments` (shell-quoted by the caller).
-CommandResult run_shutter(const std::string& arguments);
+// Runs the shutter binary with `arguments` (shell-quoted by the caller), after the shell
+// commands in `setup` (resource limits, signal dispositions) when given.
+CommandResult run_shutter(const std::string& arguments, const std::string& setup = "");
 
 // A one-wheel orthographic scene at the origin, 8 spokes, turning at `speed` rev/s.
 Scene wheel_scene(double speed, int width = 64, int height = 36);

@@ -163,6 +163,33 @@ TEST(Outputs, AnUnwritablePathIsAClearErrorForEveryKind) {
   }
 }
 
+// A full disk, simulated by a file size limit (with SIGXFSZ ignored, a write beyond it fails
+// with EFBIG as a write to a full disk fails with ENOSPC): every kind of output, the
+// statistics included, stops with an error naming the file, and nothing is left behind.
+TEST(Outputs, AFullDiskIsAClearErrorAndLeavesNoFile) {
+  const std::string scene = testing::source_path("scenes/wagon_wheel.toml");
+  for (const char* out : {"out.mkv", "out.mp4", "f_%04d.exr", "f_%04d.png"}) {
+    testing::TempDir dir;
+    const auto r = testing::run_shutter(
+        "render " + scene + " --resolution 320x180 --frames 0-3 --spp 1 -q -o '" + (dir / out) +
+            "'",
+        "trap '' XFSZ; ulimit -f 2;");
+    EXPECT_EQ(r.status, 2) << out << ": " << r.output;
+    EXPECT_NE(r.output.find("cannot write " + dir.path().string()), std::string::npos)
+        << r.output;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << out;
+  }
+  testing::TempDir dir;
+  const std::string stats = dir / "stats.json";
+  const auto r = testing::run_shutter("render " + scene + " --resolution 32x18 --frames 0-99 " +
+                                          "--spp 1 -q --stats " + stats + " -o " +
+                                          (dir / "f_%04d.png"),
+                                      "trap '' XFSZ; ulimit -f 8;");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + stats), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(stats));
+}
+
 TEST(Outputs, AnUnknownOutputKindListsTheKnownOnes) {
   testing::TempDir dir;
   const auto r = testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +

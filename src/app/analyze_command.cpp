@@ -8,7 +8,7 @@
 #include "app/number_list.h"
 #include "core/error.h"
 #include "io/frame_source.h"
-#include "io/text_file.h"
+#include "io/whole_file.h"
 #include "scene/scene_loader.h"
 
 namespace shutter {
@@ -75,7 +75,7 @@ void run_wheel(const AnalyzeOptions& o) {
     csv << frame << "," << truth << "," << predicted << "," << apparent << "," << m.spokes.contrast
         << "," << contrast_db(m.spokes.contrast) << "\n";
   }
-  if (!o.csv.empty()) write_text_file(o.csv, csv.str());
+  if (!o.csv.empty()) write_whole_file(o.csv, csv.str());
 }
 
 void run_fence(const AnalyzeOptions& o) {
@@ -108,7 +108,7 @@ void run_fence(const AnalyzeOptions& o) {
     ++frame;
   }
   std::printf("flicker (RMS of the mean's frame-to-frame change): %.6g\n", tracker.flicker());
-  if (!o.csv.empty()) write_text_file(o.csv, csv.str());
+  if (!o.csv.empty()) write_whole_file(o.csv, csv.str());
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include "analysis/convergence.h"
 #include "app/commands.h"
 #include "app/pattern_options.h"
-#include "io/text_file.h"
+#include "io/whole_file.h"
 
 namespace shutter {
 
@@ -52,7 +52,7 @@ void run_convergence(const ConvergenceOptions& o) {
     for (const auto& p : curve.points) csv << "," << p.mse;
     csv << "\n";
   }
-  if (!o.csv.empty()) write_text_file(o.csv, csv.str());
+  if (!o.csv.empty()) write_whole_file(o.csv, csv.str());
 }
 
 }  // namespace

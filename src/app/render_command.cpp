@@ -13,7 +13,7 @@
 #include "app/stop_signals.h"
 #include "io/frame_pattern.h"
 #include "io/make_sink.h"
-#include "io/text_file.h"
+#include "io/whole_file.h"
 #include "render/embree_device.h"
 #include "render/exact_renderer.h"
 #include "render/frame_renderer.h"
@@ -177,7 +177,7 @@ void run_render(const RenderOptions& o) {
           {"render_seconds", seconds},
           {"pattern_share", tile_seconds > 0 ? pattern_seconds / tile_seconds : 0},
           {"samples_per_second", seconds > 0 ? samples / seconds : 0}}}};
-    write_text_file(o.stats, stats.dump(2) + "\n");
+    write_whole_file(o.stats, stats.dump(2) + "\n");
   }
 }
 

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "io/image_file.h"
-#include "io/text_file.h"
+#include "io/whole_file.h"
 #include "io/text_overlay.h"
 
 namespace shutter {
@@ -100,7 +100,7 @@ void run_samples(const SamplesOptions& o) {
       if (three) csv << "," << p.t;
       csv << "\n";
     }
-    write_text_file(o.output, csv.str());
+    write_whole_file(o.output, csv.str());
     return;
   }
   if (ext != ".png" && ext != ".exr") throw InputError(o.output + ": write .csv or .png");

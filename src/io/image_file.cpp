@@ -1,12 +1,13 @@
 #include "io/image_file.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 
 #include "core/error.h"
 #include "core/srgb.h"
-#include "io/pending_file.h"
+#include "io/whole_file.h"
 
 namespace shutter {
 
@@ -19,13 +20,18 @@ bool is_float_format(const std::string& format) { return format == "openexr"; }
 void write_image(const std::string& path, const Image& image) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw InputError("cannot write " + path + ": " + OIIO::geterror());
-  PendingFile pending(path);
+  // Encoded in memory, then written by us: OpenImageIO's PNG writer reports success on a
+  // short write, which on a full disk would leave a truncated frame under its final name.
+  OIIO::Filesystem::IOVecOutput encoded_file;
+  if (!out->supports("ioproxy") || !out->set_ioproxy(&encoded_file)) {
+    throw InputError("cannot write " + path + ": its format cannot be encoded in memory");
+  }
   const bool linear = is_float_format(out->format_name());
   OIIO::ImageSpec spec(image.width(), image.height(), 3,
                        linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
   if (linear) spec.attribute("compression", "zip");
-  bool ok = out->open(pending.temp_path(), spec);
+  bool ok = out->open(path, spec);
   if (ok && linear) {
     ok = out->write_image(OIIO::TypeDesc::FLOAT, image.data());
   } else if (ok) {
@@ -34,7 +40,8 @@ void write_image(const std::string& path, const Image& image) {
   }
   ok = out->close() && ok;
   if (!ok) throw InputError("cannot write " + path + ": " + out->geterror());
-  pending.commit();
+  const auto& bytes = encoded_file.buffer();
+  write_whole_file(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
 Image read_image(const std::string& path) {

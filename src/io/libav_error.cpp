@@ -7,6 +7,8 @@ extern "C" {
 
 #include <stdexcept>
 
+#include "core/error.h"
+
 namespace shutter {
 
 std::string libav_error_text(int code) {
@@ -17,6 +19,10 @@ std::string libav_error_text(int code) {
 
 void check_libav(int code, const std::string& what) {
   if (code < 0) throw std::runtime_error(what + ": " + libav_error_text(code));
+}
+
+void check_libav_write(int code, const std::string& path) {
+  if (code < 0) throw InputError("cannot write " + path + ": " + libav_error_text(code));
 }
 
 void quiet_libav_logs() { av_log_set_level(AV_LOG_WARNING); }

@@ -48,7 +48,7 @@ struct VideoSink::State {
       check_libav(r, "encoding " + file.final_path());
       av_packet_rescale_ts(packet, encoder->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      check_libav(av_interleaved_write_frame(format, packet), "writing " + file.final_path());
+      check_libav_write(av_interleaved_write_frame(format, packet), file.final_path());
     }
   }
 };
@@ -103,7 +103,7 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
 
   const int opened = avio_open(&s.format->pb, s.file.temp_path().c_str(), AVIO_FLAG_WRITE);
   if (opened < 0) throw InputError("cannot write " + path + ": " + libav_error_text(opened));
-  check_libav(avformat_write_header(s.format, nullptr), "writing the header of " + path);
+  check_libav_write(avformat_write_header(s.format, nullptr), path);
 
   s.frame = av_frame_alloc();
   s.packet = av_packet_alloc();
@@ -157,8 +157,8 @@ void VideoSink::finish() {
   State& s = *state_;
   if (s.finished) return;
   s.encode(nullptr);
-  check_libav(av_write_trailer(s.format), "finishing " + s.file.final_path());
-  check_libav(avio_closep(&s.format->pb), "closing " + s.file.final_path());
+  check_libav_write(av_write_trailer(s.format), s.file.final_path());
+  check_libav_write(avio_closep(&s.format->pb), s.file.final_path());
   s.file.commit();
   s.finished = true;
 }

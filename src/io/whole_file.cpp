@@ -1,4 +1,4 @@
-#include "io/text_file.h"
+#include "io/whole_file.h"
 
 #include <cerrno>
 #include <cstring>
@@ -9,11 +9,11 @@
 
 namespace shutter {
 
-void write_text_file(const std::string& path, const std::string& text) {
+void write_whole_file(const std::string& path, std::string_view contents) {
   PendingFile pending(path);
   {
     std::ofstream out(pending.temp_path(), std::ios::binary);
-    out << text;
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     out.close();
     if (!out) throw InputError("cannot write " + path + ": " + std::strerror(errno));
   }
