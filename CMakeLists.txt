@@ -11,6 +11,7 @@ endif()
 
 option(SHUTTER_BUILD_TESTS "Build the unit tests" ON)
 option(SHUTTER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(SHUTTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
@@ -27,6 +28,10 @@ add_subdirectory(src)
 
 if(SHUTTER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(SHUTTER_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(SHUTTER_BUILD_TESTS)

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   fonts-dejavu-core gnuplot-nox
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test: once optimised (build/release), then
 # again under AddressSanitizer and UndefinedBehaviorSanitizer (build/sanitize), where any report
-# (memory error, leak, undefined behaviour) fails the run.
+# (memory error, leak, undefined behaviour) fails the run; then builds the libFuzzer target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -11,3 +11,7 @@ ctest --preset release -j "$(nproc)"
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize -j "$(nproc)"
 ctest --preset sanitize -j "$(nproc)"
+
+# The fuzz target is only built here, so that it keeps compiling; scripts/fuzz.sh runs it.
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz

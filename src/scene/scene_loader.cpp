@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "scene/scene_characters.h"
 #include "scene/toml_reader.h"
 
 namespace shutter {
@@ -132,6 +133,7 @@ CheckerboardDesc read_checkerboard(TomlReader& t) {
 }  // namespace
 
 Scene parse_scene(std::string_view text, const std::string& source_name) {
+  check_scene_characters(text, source_name);
   toml::table root;
   try {
     root = toml::parse(text, source_name);
