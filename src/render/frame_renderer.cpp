@@ -4,11 +4,11 @@
 
 #include <atomic>
 #include <chrono>
-#include <limits>
 #include <vector>
 
 #include "core/hash.h"
 #include "render/frame_scene.h"
+#include "render/packet_tracer.h"
 
 namespace shutter {
 
@@ -38,6 +38,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const double open = shutter.time_at(0, frame_time, duration);
   const double close = shutter.time_at(1, frame_time, duration);
   const FrameScene scene(geometry_, open, close);
+  const PacketTracer tracer(scene, camera_, shutter, open, close);
   const auto built = std::chrono::steady_clock::now();
   const double support = 2.0 * filter_.radius();
 
@@ -74,42 +75,28 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
         }
         tile_pattern += Clock::now() - pattern_start;
         for (std::size_t k = 0; k < spp; ++k) {
-          alignas(64) int valid[packet_size];
-          alignas(64) RTCRayHit16 rays;
+          // The lanes of one packet: this sample index in each pixel of the 4x4 block.
+          FilmSample samples[packet_size];
           double dx[packet_size], dy[packet_size];
+          int lane_of[packet_size];
+          std::size_t count = 0;
           for (int lane = 0; lane < packet_size; ++lane) {
-            valid[lane] = k < placed[lane] ? -1 : 0;
-            rays.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-            rays.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-            if (!valid[lane]) continue;
+            if (k >= placed[lane]) continue;
             const SamplePoint& p = points[lane * spp + k];
-            dx[lane] = (p.x - 0.5) * support;
-            dy[lane] = (p.y - 0.5) * support;
-            // Where in the open interval this sample looks, after the shutter's shape: both
-            // the camera (absolute time) and Embree's motion blur (time in [0, 1]) use it.
-            const double warped = shutter.instantaneous() ? 0.0 : shutter.warp(p.t);
-            const double fx = bx + lane % packet_side + 0.5 + dx[lane];
-            const double fy = by + lane / packet_side + 0.5 + dy[lane];
-            const Ray ray = camera_.ray(fx, fy, open + warped * (close - open));
-            rays.ray.org_x[lane] = static_cast<float>(ray.origin.x);
-            rays.ray.org_y[lane] = static_cast<float>(ray.origin.y);
-            rays.ray.org_z[lane] = static_cast<float>(ray.origin.z);
-            rays.ray.dir_x[lane] = static_cast<float>(ray.direction.x);
-            rays.ray.dir_y[lane] = static_cast<float>(ray.direction.y);
-            rays.ray.dir_z[lane] = static_cast<float>(ray.direction.z);
-            rays.ray.tnear[lane] = 0.0f;
-            rays.ray.tfar[lane] = std::numeric_limits<float>::infinity();
-            rays.ray.time[lane] = static_cast<float>(warped);
-            rays.ray.mask[lane] = ~0u;
-            rays.ray.flags[lane] = 0;
-            rays.ray.id[lane] = static_cast<unsigned>(lane);
-            ++tile_samples;
+            dx[count] = (p.x - 0.5) * support;
+            dy[count] = (p.y - 0.5) * support;
+            samples[count] = {.x = bx + lane % packet_side + 0.5 + dx[count],
+                              .y = by + lane / packet_side + 0.5 + dy[count],
+                              .u = p.t};
+            lane_of[count++] = lane;
           }
-          scene.intersect(valid, rays);
-          for (int lane = 0; lane < packet_size; ++lane) {
-            if (!valid[lane]) continue;
-            const double w = filter_.weight(dx[lane], dy[lane]);
-            const Color c = scene.shade(rays, lane).color;
+          SampleValue values[packet_size];
+          tracer.trace({samples, count}, {values, count});
+          tile_samples += count;
+          for (std::size_t i = 0; i < count; ++i) {
+            const double w = filter_.weight(dx[i], dy[i]);
+            const Color& c = values[i].color;
+            const int lane = lane_of[i];
             sum[lane][0] += w * c.r;
             sum[lane][1] += w * c.g;
             sum[lane][2] += w * c.b;
