@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "analysis/luminance.h"
+#include "core/luminance.h"
 
 namespace shutter {
 

@@ -5,7 +5,7 @@
 #include <complex>
 #include <numbers>
 
-#include "analysis/luminance.h"
+#include "core/luminance.h"
 #include "core/error.h"
 #include "scene/camera.h"
 

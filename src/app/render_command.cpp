@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "anim/sequence_renderer.h"
+#include "app/adaptive_options.h"
 #include "app/commands.h"
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
@@ -15,8 +16,11 @@
 #include "io/make_sink.h"
 #include "io/whole_file.h"
 #include "render/embree_device.h"
+#include "io/image_file.h"
+#include "render/corner_refiner.h"
 #include "render/exact_renderer.h"
 #include "render/frame_renderer.h"
+#include "render/progressive_refiner.h"
 #include "render/scene_geometry.h"
 #include "sampling/pattern_factory.h"
 #include "scene/scene_loader.h"
@@ -46,6 +50,7 @@ struct RenderOptions {
   std::string stats;
   int crf = 18;
   bool resume = false;
+  AdaptiveOptions adaptive;
 };
 
 std::pair<int, int> parse_resolution(const std::string& text) {
@@ -68,6 +73,7 @@ nlohmann::json frame_json(const FrameRecord& r) {
           {"pattern_thread_seconds", r.render.pattern_seconds},
           {"pattern_share", r.render.tile_seconds > 0 ? r.render.pattern_seconds / r.render.tile_seconds : 0},
           {"short_pixels", r.render.short_pixels},
+          {"possible_samples", r.render.possible_samples},
           {"samples_per_second", r.render.seconds > 0 ? r.render.samples / r.render.seconds : 0}};
 }
 
@@ -121,9 +127,30 @@ void run_render(const RenderOptions& o) {
   if (o.integrator == "exact") {
     renderer = std::make_unique<ExactRenderer>(scene, settings.width, settings.height,
                                                settings.shutter, *filter, o.tolerance);
+  } else if (o.integrator == "adaptive") {
+    const AdaptiveSettings adaptive = o.adaptive.settings();
+    geometry = std::make_unique<SceneGeometry>(device, scene);
+    if (adaptive.refiner == Refiner::progressive) {
+      renderer = std::make_unique<ProgressiveRefiner>(*geometry, *pattern, *filter, settings,
+                                                      adaptive);
+    } else {
+      if (filter->name() != "box" || filter->radius() != 0.5) {
+        throw InputError("--refiner corners reconstructs each pixel's own square: it needs "
+                         "--filter box with radius 0.5");
+      }
+      renderer = std::make_unique<CornerRefiner>(*geometry, settings, adaptive);
+    }
   } else {
     geometry = std::make_unique<SceneGeometry>(device, scene);
     renderer = std::make_unique<FrameRenderer>(*geometry, *pattern, *filter, settings);
+  }
+  const auto map_pattern = FramePattern::parse(o.adaptive.refinement_map);
+  if (!o.adaptive.refinement_map.empty()) {
+    if (o.integrator != "adaptive") throw InputError("--refinement-map needs --integrator adaptive");
+    if (!map_pattern && frames.size() > 1) {
+      throw InputError("--refinement-map " + o.adaptive.refinement_map +
+                       ": give a pattern such as map_%04d.png for more than one frame");
+    }
   }
   auto sink = make_sink(o.output, {.width = settings.width,
                                    .height = settings.height,
@@ -139,6 +166,10 @@ void run_render(const RenderOptions& o) {
       *renderer, frames, *sink,
       [&](const FrameRecord& r) {
         progress.update(r);
+        if (!o.adaptive.refinement_map.empty()) {
+          write_image(map_pattern ? map_pattern->path(r.frame) : o.adaptive.refinement_map,
+                      r.render.refinement_map);
+        }
         samples += r.render.samples;
         seconds += r.render.seconds;
         tile_seconds += r.render.tile_seconds;
@@ -210,9 +241,11 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                   "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
       ->capture_default_str();
   cmd->add_option("--integrator", o->integrator,
-                  "pattern (samples from --pattern) or exact (analytic areas, the reference)")
-      ->check(CLI::IsMember({"pattern", "exact"}))
+                  "pattern (samples from --pattern), adaptive (refined where samples disagree) "
+                  "or exact (analytic areas, the reference)")
+      ->check(CLI::IsMember({"pattern", "adaptive", "exact"}))
       ->capture_default_str();
+  add_adaptive_options(*cmd, o->adaptive);
   cmd->add_option("--tolerance", o->tolerance,
                   "exact: absolute error allowed per pixel and moving part")
       ->check(CLI::Range(1e-12, 1e-1))

@@ -13,6 +13,11 @@ struct FrameStats {
   double tile_seconds = 0;         // thread time in tiles, summed over threads
   double pattern_seconds = 0;      // of which generating pattern points
   std::uint64_t short_pixels = 0;  // pixels whose pattern placed fewer points than asked
+  // Adaptive integrators: the samples a full refinement would take (the lecture's "19 of 41"
+  // is samples = 19 of possible_samples = 41), and, when asked for, the refinement map: per
+  // pixel, how deep refinement went as a fraction of the deepest it could.
+  std::uint64_t possible_samples = 0;
+  Image refinement_map;
 };
 
 // Something that turns a frame number into a frame: the integrators of DESIGN §4.

@@ -1,0 +1,83 @@
+#include "app/adaptive_options.h"
+
+#include <sstream>
+
+#include "app/number_list.h"
+#include "core/error.h"
+
+namespace shutter {
+
+AdaptiveSettings AdaptiveOptions::settings() const {
+  AdaptiveSettings s;
+  s.refiner = refiner == "progressive" ? Refiner::progressive : Refiner::corners;
+  RefinementCriteria& c = s.criteria;
+  c.contrast = c.variance = c.object = c.signature = c.trace_hash = false;
+  std::istringstream names(criteria);
+  for (std::string name; std::getline(names, name, ',');) {
+    if (name == "contrast") {
+      c.contrast = true;
+    } else if (name == "variance") {
+      c.variance = true;
+    } else if (name == "object") {
+      c.object = true;
+    } else if (name == "signature") {
+      c.signature = true;
+    } else if (name == "trace-hash") {
+      c.trace_hash = true;
+    } else if (name != "none") {
+      throw InputError("--criteria " + criteria + ": unknown criterion '" + name +
+                       "' (contrast, variance, object, signature, trace-hash or none)");
+    }
+  }
+  parse_numbers("--contrast", contrast, &c.contrast_threshold.r, &c.contrast_threshold.g,
+                &c.contrast_threshold.b);
+  for (float t : {c.contrast_threshold.r, c.contrast_threshold.g, c.contrast_threshold.b}) {
+    if (!(t >= 0 && t <= 1)) throw InputError("--contrast " + contrast + ": each from 0 to 1");
+  }
+  c.variance_threshold = variance_threshold;
+  s.max_level = max_level;
+  s.min_level = min_level;
+  s.jitter_initial = jitter_initial;
+  s.initial_spp = initial_spp;
+  s.max_spp = max_spp;
+  s.record_map = !refinement_map.empty();
+  return s;
+}
+
+void add_adaptive_options(CLI::App& cmd, AdaptiveOptions& o) {
+  cmd.add_option("--refiner", o.refiner,
+                 "adaptive: corners (recursive corner-and-centre squares) or progressive (more "
+                 "points of a progressive pattern)")
+      ->check(CLI::IsMember({"corners", "progressive"}))
+      ->capture_default_str();
+  cmd.add_option("--criteria", o.criteria,
+                 "adaptive: what makes samples disagree, any of contrast, variance, object, "
+                 "signature, trace-hash (or none)")
+      ->capture_default_str();
+  cmd.add_option("--contrast", o.contrast, "adaptive: contrast thresholds R,G,B (Mitchell's)")
+      ->capture_default_str();
+  cmd.add_option("--variance-threshold", o.variance_threshold,
+                 "adaptive: largest standard error of the mean luminance left alone")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd.add_option("--max-level", o.max_level,
+                 "corners: deepest level, squares of 2^-L pixel")
+      ->check(CLI::Range(0, max_refinement_level))
+      ->capture_default_str();
+  cmd.add_option("--min-level", o.min_level,
+                 "corners: level every pixel is split to in the initial phase")
+      ->check(CLI::Range(0, max_refinement_level))
+      ->capture_default_str();
+  cmd.add_flag("--jitter-initial", o.jitter_initial,
+               "corners: jitter the initial samples off the lattice");
+  cmd.add_option("--initial-spp", o.initial_spp, "progressive: points per pixel to start with")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  cmd.add_option("--max-spp", o.max_spp, "progressive: points per pixel at most")
+      ->check(CLI::Range(1, 1 << 16))
+      ->capture_default_str();
+  cmd.add_option("--refinement-map", o.refinement_map,
+                 "adaptive: write where and how deep refinement went (map_%04d.png per frame)");
+}
+
+}  // namespace shutter

@@ -1,0 +1,29 @@
+#pragma once
+
+#include "render/refinement_criteria.h"
+
+namespace shutter {
+
+// The `adaptive` integrator's two refiners (DESIGN §4) and their settings.
+enum class Refiner {
+  corners,      // Whitted's recursive corner-and-centre refinement on a lattice
+  progressive,  // more points of the pixel's own progressive pattern where needed
+};
+
+struct AdaptiveSettings {
+  Refiner refiner = Refiner::corners;
+  RefinementCriteria criteria;
+  // corners: squares of 2^-max_level pixels at the deepest; every pixel is subdivided to
+  // min_level in the initial phase; jitter_initial moves the initial samples off the lattice.
+  int max_level = 3;
+  int min_level = 0;
+  bool jitter_initial = false;
+  // progressive: points per pixel in the initial phase, and at most.
+  int initial_spp = 4;
+  int max_spp = 64;
+  bool record_map = false;  // fill FrameStats::refinement_map
+};
+
+inline constexpr int max_refinement_level = 6;
+
+}  // namespace shutter

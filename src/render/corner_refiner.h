@@ -1,0 +1,39 @@
+#pragma once
+
+#include "render/adaptive_settings.h"
+#include "render/frame_integrator.h"
+#include "render/frame_renderer.h"
+#include "render/scene_geometry.h"
+#include "scene/camera.h"
+
+namespace shutter {
+
+// Refiner A of the `adaptive` integrator: Whitted's recursive refinement as the lecture
+// draws it, run on every frame. Each pixel is a square sampled at its corners A–D and centre
+// E; where the criteria say the five disagree, the square splits into four whose new corners
+// and centres are sampled, down to max_level. Samples sit on a lattice of 2^-(max_level+1)
+// pixel, so a corner is shared by every square, pixel and level that touches it and traced
+// once per tile (a 16x16-pixel tile owns a private cache; positions on a tile's border are
+// traced by each tile that needs them). Each sample also has a time τ, a rank-1 lattice
+// sequence keyed by its lattice position, so moving edges refine too.
+//
+// A pixel's value (README, "Adaptive refinement"): a square that was not split is worth
+// ½E + ⅛(A+B+C+D); a split square is the mean of its four; a square at max_level whose
+// samples still disagree is cut along the diagonal whose end samples agree best, into two
+// triangles each worth the mean of its three corners and E, that is (2P + 2Q + 2E + R + S)/8
+// for diagonal P–Q. All three rules are exact for linear images. The filter is the box.
+class CornerRefiner final : public FrameIntegrator {
+ public:
+  CornerRefiner(const SceneGeometry& geometry, const RenderSettings& settings,
+                const AdaptiveSettings& adaptive);
+
+  Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
+
+ private:
+  const SceneGeometry& geometry_;
+  RenderSettings settings_;
+  AdaptiveSettings adaptive_;
+  Camera camera_;
+};
+
+}  // namespace shutter

@@ -1,0 +1,38 @@
+#pragma once
+
+#include "filter/pixel_filter.h"
+#include "render/adaptive_settings.h"
+#include "render/frame_integrator.h"
+#include "render/frame_renderer.h"
+#include "render/scene_geometry.h"
+#include "sampling/pattern.h"
+#include "scene/camera.h"
+
+namespace shutter {
+
+// Refiner B of the `adaptive` integrator: every pixel takes the first initial_spp points of
+// its own progressive pattern (the pattern integrator's mapping onto filter support and
+// shutter); where the criteria see its samples disagree with each other or with its four
+// neighbours' initial samples, it takes the next points of the same sequence, doubling its
+// count each round, until its own samples agree (counted only from 16 samples on) or it
+// holds max_spp. No sample is dropped or taken twice. Needs a progressive pattern: every
+// prefix of its set must be a good set.
+class ProgressiveRefiner final : public FrameIntegrator {
+ public:
+  // Throws InputError when the pattern is not progressive.
+  ProgressiveRefiner(const SceneGeometry& geometry, const Pattern& pattern,
+                     const PixelFilter& filter, const RenderSettings& settings,
+                     const AdaptiveSettings& adaptive);
+
+  Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
+
+ private:
+  const SceneGeometry& geometry_;
+  const Pattern& pattern_;
+  const PixelFilter& filter_;
+  RenderSettings settings_;
+  AdaptiveSettings adaptive_;
+  Camera camera_;
+};
+
+}  // namespace shutter
