@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "core/hash.h"
-#include "core/luminance.h"
+#include "render/corner_quadrature.h"
 #include "render/frame_scene.h"
 #include "render/lattice_cache.h"
 #include "render/packet_tracer.h"
@@ -104,16 +104,6 @@ class LatticeSampling {
   std::uint64_t key_;
   double shift_;
 };
-
-Color scaled_sum(std::initializer_list<std::pair<double, const Color*>> terms) {
-  double r = 0, g = 0, b = 0;
-  for (const auto& [w, c] : terms) {
-    r += w * c->r;
-    g += w * c->g;
-    b += w * c->b;
-  }
-  return {static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)};
-}
 
 }  // namespace
 
@@ -244,15 +234,8 @@ Image CornerRefiner::render(std::int64_t frame, FrameStats* stats) const {
       const auto f = corners_and_centre(s);
       const Color &a = f[0].color, &b = f[1].color, &c = f[2].color, &d = f[3].color,
                   &e = f[4].color;
-      if (s.level == max_level && disagree(s)) {
-        // Triangles along the diagonal whose ends agree best: A–D or B–C.
-        const bool along_ad = std::abs(luminance(a) - luminance(d)) <=
-                              std::abs(luminance(b) - luminance(c));
-        const Color &p = along_ad ? a : b, &q = along_ad ? d : c;
-        const Color &r = along_ad ? b : a, &t = along_ad ? c : d;
-        return scaled_sum({{0.25, &p}, {0.25, &q}, {0.25, &e}, {0.125, &r}, {0.125, &t}});
-      }
-      return scaled_sum({{0.5, &e}, {0.125, &a}, {0.125, &b}, {0.125, &c}, {0.125, &d}});
+      return s.level == max_level && disagree(s) ? split_square_value(a, b, c, d, e)
+                                                  : square_value(a, b, c, d, e);
     };
     for (int py = 0; py < th; ++py) {
       for (int px = 0; px < tw; ++px) {

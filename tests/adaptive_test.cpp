@@ -1,0 +1,335 @@
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "analysis/image_metrics.h"
+#include "core/error.h"
+#include "render/corner_quadrature.h"
+#include "render/corner_refiner.h"
+#include "render/exact_renderer.h"
+#include "render/frame_renderer.h"
+#include "render/progressive_refiner.h"
+#include "sampling/pattern_factory.h"
+#include "test_support.h"
+
+namespace shutter {
+namespace {
+
+// An orthographic view of the plane z = 0 in which one pixel is `pixel` world units, the
+// image's left edge at x = 0 and its top at y = height * pixel.
+Scene flat_scene(int width, int height, double pixel) {
+  Scene scene;
+  scene.source = "adaptive-test";
+  scene.camera.width = width;
+  scene.camera.height = height;
+  scene.camera.projection = OrthographicProjection{
+      .center_x = 0.5 * width * pixel, .center_y = 0.5 * height * pixel, .height = height * pixel};
+  scene.background = {0.1f, 0.1f, 0.1f};
+  return scene;
+}
+
+// A fence of static pickets standing across the whole image height.
+FenceDesc pickets(int count, double width, double spacing, double first_left, Color color) {
+  FenceDesc f;
+  f.pickets = count;
+  f.picket_width = width;
+  f.spacing = spacing;
+  f.height = 1e3;
+  f.origin = {first_left, -1, 0};
+  f.color = color;
+  return f;
+}
+
+struct AdaptiveRender {
+  Image image;
+  FrameStats stats;
+};
+
+AdaptiveRender render_corners(const Scene& scene, AdaptiveSettings adaptive, double angle = 0) {
+  EmbreeDevice device;
+  SceneGeometry geometry(device, scene);
+  adaptive.record_map = true;
+  const CornerRefiner refiner(geometry,
+                              {.width = scene.camera.width, .height = scene.camera.height,
+                               .seed = 3, .shutter = Shutter::from_angle(angle)},
+                              adaptive);
+  AdaptiveRender r;
+  r.image = refiner.render(0, &r.stats);
+  return r;
+}
+
+Image exact_frame(const Scene& scene, double angle = 0, std::int64_t frame = 0) {
+  const BoxFilter box;
+  return ExactRenderer(scene, scene.camera.width, scene.camera.height, Shutter::from_angle(angle),
+                       box, 1e-7)
+      .render(frame);
+}
+
+std::uint64_t lattice_positions(int width, int height, int level) {
+  const std::uint64_t side = std::uint64_t{1} << level;
+  return (width * side + 1) * (height * side + 1) + width * height * side * side;
+}
+
+TEST(CornerQuadrature, BothRulesAreExactForALinearImage) {
+  // f(x, y) = 0.3 + 0.2x - 0.1y per channel (scaled), sampled at a unit square's corners.
+  auto f = [](double x, double y, float scale) {
+    return static_cast<float>(scale * (0.3 + 0.2 * x - 0.1 * y));
+  };
+  auto at = [&](double x, double y) { return Color{f(x, y, 1), f(x, y, 2), f(x, y, 0.5f)}; };
+  const Color a = at(0, 0), b = at(1, 0), c = at(0, 1), d = at(1, 1), e = at(0.5, 0.5);
+  for (const Color& v : {square_value(a, b, c, d, e), split_square_value(a, b, c, d, e),
+                         split_square_value(b, a, d, c, e)}) {
+    EXPECT_NEAR(v.r, f(0.5, 0.5, 1), 1e-6);
+    EXPECT_NEAR(v.g, f(0.5, 0.5, 2), 1e-6);
+    EXPECT_NEAR(v.b, f(0.5, 0.5, 0.5f), 1e-6);
+  }
+}
+
+TEST(CornerRefiner, AConstantImageTakesOnlyTheInitialSamplesAndIsExact) {
+  const Scene scene = flat_scene(16, 16, 0.01);
+  const AdaptiveRender r = render_corners(scene, {.max_level = 3});
+  EXPECT_EQ(r.stats.samples, lattice_positions(16, 16, 0));  // corners and centres, once each
+  EXPECT_EQ(r.stats.possible_samples, lattice_positions(16, 16, 3));
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      EXPECT_EQ(r.image.at(x, y), scene.background);
+      EXPECT_EQ(r.stats.refinement_map.at(x, y).r, 0.0f);
+    }
+  }
+}
+
+TEST(CornerRefiner, EachLatticePositionIsTracedOncePerTile) {
+  // Everything refined from the start (min level = max level): a 16x16 image is one tile, so
+  // a corner shared by 4 squares, or by 4 pixels, is traced once.
+  Scene scene = flat_scene(16, 16, 0.01);
+  scene.fences.push_back(pickets(3, 0.033, 0.05, 0.011, {0.9f, 0.5f, 0.2f}));
+  for (int level = 0; level <= 3; ++level) {
+    const auto r = render_corners(scene, {.max_level = level, .min_level = level});
+    EXPECT_EQ(r.stats.samples, lattice_positions(16, 16, level)) << "level " << level;
+    EXPECT_EQ(r.stats.samples, r.stats.possible_samples);
+  }
+  // One pixel, as the lecture draws it: never more than its 41 positions at level 2.
+  Scene one = flat_scene(1, 1, 0.01);
+  one.fences.push_back(pickets(1, 0.003, 1, 0.004, {0.9f, 0.9f, 0.9f}));
+  const auto r = render_corners(one, {.max_level = 2});
+  EXPECT_EQ(r.stats.possible_samples, 41u);
+  EXPECT_GT(r.stats.samples, 5u);
+  EXPECT_LE(r.stats.samples, 41u);
+}
+
+TEST(CornerRefiner, AStaticEdgeRefinesOnlyThePixelsItCrossesAndLowersTheirError) {
+  // A still wheel, white on black: in the exact image a pixel is crossed by an edge exactly
+  // when it is neither 0 nor 1. (Hub, spokes and rim are all white: with the colour
+  // criterion alone the edges between them are not edges.)
+  const Scene scene = testing::wheel_scene(0.0, 63, 47);
+  const Image exact = exact_frame(scene);
+  const RefinementCriteria colour{.object = false, .signature = false};
+  const auto initial = render_corners(scene, {.criteria = colour, .max_level = 0});
+  const auto refined = render_corners(scene, {.criteria = colour, .max_level = 3});
+  double initial_error = 0, refined_error = 0;
+  int crossed = 0, refined_fully = 0;
+  for (int y = 0; y < 47; ++y) {
+    for (int x = 0; x < 63; ++x) {
+      const float e = exact.at(x, y).r;
+      const float depth = refined.stats.refinement_map.at(x, y).r;
+      if (e < 1e-6f) {
+        EXPECT_EQ(depth, 0.0f) << "pixel " << x << "," << y << " is not crossed";
+        EXPECT_EQ(refined.image.at(x, y).r, 0.0f);
+        continue;
+      }
+      // Inside, Embree's tessellated hub and rim leave slivers of background between parts
+      // that the exact circles do not have; a sample may rightly find one.
+      if (e > 1 - 1e-6f) continue;
+      ++crossed;
+      refined_fully += depth == 1.0f;
+      initial_error += std::abs(initial.image.at(x, y).r - e);
+      refined_error += std::abs(refined.image.at(x, y).r - e);
+    }
+  }
+  ASSERT_GT(crossed, 100);
+  // A pixel the edge only grazes can keep all five initial samples on one side: the miss
+  // this refiner is known for.
+  EXPECT_GT(refined_fully, 0.9 * crossed);
+  EXPECT_LT(refined_error, 0.25 * initial_error);
+}
+
+// Every criterion off: only the initial phase (in a many-tile image, counting each tile's
+// border corners once per tile).
+constexpr RefinementCriteria none{.contrast = false, .object = false, .signature = false};
+
+TEST(CornerRefiner, ObjectIdSeesAnEdgeColourCannotAndEachCriterionSwitchesOff) {
+  Scene scene = flat_scene(32, 8, 0.01);
+  scene.fences.push_back(pickets(1, 0.1, 1, 0.1037, scene.background));  // invisible picket
+  const std::uint64_t initial = render_corners(scene, {.criteria = none}).stats.samples;
+  RefinementCriteria object_only{.contrast = false, .object = true, .signature = false};
+  RefinementCriteria colour_only{.contrast = true, .object = false, .signature = false};
+  EXPECT_GT(render_corners(scene, {.criteria = object_only}).stats.samples, initial);
+  EXPECT_EQ(render_corners(scene, {.criteria = colour_only}).stats.samples, initial);
+  colour_only.variance = true;
+  EXPECT_EQ(render_corners(scene, {.criteria = colour_only}).stats.samples, initial);
+}
+
+TEST(CornerRefiner, TextureSignatureSeesCheckerCellsOfEqualColour) {
+  Scene scene;
+  scene.camera.width = 32;
+  scene.camera.height = 16;
+  scene.camera.projection =
+      PinholeProjection{.position = {0.3, 4, 0.2}, .look_at = {0.3, 0, 0.2}, .up = {0, 0, -1},
+                        .fov_degrees = 40};
+  CheckerboardDesc board;
+  board.check_size = 0.37;
+  board.colors = {Color{0.5f, 0.5f, 0.5f}, Color{0.5f, 0.5f, 0.5f}};
+  scene.checkerboards.push_back(board);
+  const std::uint64_t initial = render_corners(scene, {.criteria = none}).stats.samples;
+  const RefinementCriteria signature{.contrast = false, .object = false, .signature = true};
+  const RefinementCriteria others{.contrast = true, .variance = true, .object = true,
+                                  .signature = false};
+  const auto r = render_corners(scene, {.criteria = signature});
+  EXPECT_GT(r.stats.samples, initial);
+  EXPECT_EQ(render_corners(scene, {.criteria = others}).stats.samples, initial);
+  const RefinementCriteria trace{.contrast = false, .object = false, .signature = false,
+                                 .trace_hash = true};
+  EXPECT_EQ(render_corners(scene, {.criteria = trace}).stats.samples, r.stats.samples);
+}
+
+// Pickets 0.2 pixel wide, 3.37 pixels apart, static. Corner and centre samples stand in
+// columns half a pixel apart, so a picket narrower than that is hit only if it covers one of
+// those columns: probability 2 x 0.2 = 0.4. Missed in the initial phase, it is never refined
+// and never seen. Jittered initial samples give every sample row its own chance; a minimum
+// level of 2 (columns 1/8 pixel apart) cannot miss it.
+TEST(CornerRefiner, MissesThinPicketsAsTheGeometryPredictsAndJitterOrAMinimumLevelCatchThem) {
+  constexpr int count = 90;
+  constexpr double spacing = 3.37, width = 0.2;
+  Scene scene = flat_scene(320, 24, 0.01);
+  scene.fences.push_back(pickets(count, width * 0.01, spacing * 0.01, 0.013, {1, 1, 1}));
+  auto missed = [&](const AdaptiveSettings& a) {
+    const Image image = render_corners(scene, a).image;
+    int misses = 0;
+    for (int i = 0; i < count; ++i) {
+      const int column = static_cast<int>(std::floor(1.3 + i * spacing));
+      bool seen = false;
+      for (int y = 0; y < 24; ++y) seen |= image.at(column, y).r > scene.background.r + 1e-4f;
+      misses += !seen;
+    }
+    return static_cast<double>(misses) / count;
+  };
+  const double expected = 1 - 2 * width;
+  // 3 standard deviations of a binomial fraction over 90 pickets.
+  EXPECT_NEAR(missed({.max_level = 3}), expected, 3 * std::sqrt(expected * (1 - expected) / count));
+  EXPECT_LE(missed({.max_level = 3, .jitter_initial = true}), 1.0 / count);
+  EXPECT_EQ(missed({.max_level = 3, .min_level = 2}), 0.0);
+}
+
+// The wheel turning fast under an open shutter: the blurred spokes refine, the background
+// does not, and at the same number of samples the error against exact is lower than uniform
+// n-rooks sampling's.
+TEST(ProgressiveRefiner, FollowsTheBlurredSpokesAndBeatsNRooksAtEqualSamples) {
+  const Scene scene = testing::wheel_scene(2.0, 160, 90);
+  EmbreeDevice device;
+  SceneGeometry geometry(device, scene);
+  const auto sobol = make_pattern({.name = "sobol", .dims = 3});
+  const BoxFilter box;
+  const RenderSettings settings{.width = 160, .height = 90, .seed = 5,
+                                .shutter = Shutter::from_angle(360)};
+  const ProgressiveRefiner refiner(geometry, *sobol, box, settings,
+                                   {.max_spp = 64, .record_map = true});
+  FrameStats stats;
+  const Image adaptive = refiner.render(3, &stats);
+  const Image exact = exact_frame(scene, 360, 3);
+  // Camera: height 2.4 world units over 90 pixels; wheel radius 1 at the centre. Blurred
+  // pixels are those the exact frame shows neither black nor white.
+  const double pixels_per_unit = 90 / 2.4;
+  int refined_blur = 0, blurred = 0;
+  for (int y = 0; y < 90; ++y) {
+    for (int x = 0; x < 160; ++x) {
+      const double r = std::hypot(x + 0.5 - 80, y + 0.5 - 45) / pixels_per_unit;
+      const float depth = stats.refinement_map.at(x, y).r;
+      if (r > 1.1) EXPECT_EQ(depth, 0.0f) << x << "," << y;  // background
+      const float e = exact.at(x, y).r;
+      if (e > 0.05f && e < 0.95f) {
+        ++blurred;
+        refined_blur += depth > 0;
+      }
+    }
+  }
+  EXPECT_GT(blurred, 1000);
+  EXPECT_GT(refined_blur, 0.95 * blurred);
+  const double spp = static_cast<double>(stats.samples) / (160 * 90);
+  EXPECT_LT(spp, 32);
+  const auto n_rooks = make_pattern({.name = "n-rooks", .dims = 3});
+  RenderSettings uniform = settings;
+  uniform.samples_per_pixel = static_cast<int>(std::ceil(spp));
+  const Image rooks = FrameRenderer(geometry, *n_rooks, box, uniform).render(3);
+  EXPECT_LT(frame_error(adaptive, exact).rmse, frame_error(rooks, exact).rmse);
+}
+
+TEST(ProgressiveRefiner, RefusesAPatternThatIsNotProgressive) {
+  const Scene scene = testing::wheel_scene(1.0);
+  EmbreeDevice device;
+  SceneGeometry geometry(device, scene);
+  const auto hammersley = make_pattern({.name = "hammersley", .dims = 3});
+  const BoxFilter box;
+  try {
+    ProgressiveRefiner(geometry, *hammersley, box, {}, {});
+    FAIL() << "accepted hammersley";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hammersley is not"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Adaptive, FramesAreBitIdenticalForAnyThreadCount) {
+  const Scene scene = testing::wheel_scene(1.5, 96, 54);
+  EmbreeDevice device;
+  SceneGeometry geometry(device, scene);
+  const auto sobol = make_pattern({.name = "sobol", .dims = 3});
+  const BoxFilter box;
+  const RenderSettings settings{.width = 96, .height = 54, .seed = 9,
+                                .shutter = Shutter::from_angle(270)};
+  const CornerRefiner corners(geometry, settings, {.max_level = 3, .jitter_initial = true});
+  const ProgressiveRefiner progressive(geometry, *sobol, box, settings, {.max_spp = 32});
+  std::vector<Image> frames[2];
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    frames[threads - 1] = {corners.render(4), progressive.render(4)};
+  }
+  EXPECT_EQ(frames[0][0], frames[1][0]);
+  EXPECT_EQ(frames[0][1], frames[1][1]);
+}
+
+TEST(AdaptiveCommand, WritesRefinementMapsAndCountsAndRefusesWhatItCannotDo) {
+  testing::TempDir dir;
+  const std::string scene = testing::source_path("scenes/wagon_wheel.toml");
+  const std::string common = "render " + scene + " --resolution 64x36 --frames 30-31 " +
+                             "--shutter-angle 180 --integrator adaptive -q ";
+  auto r = testing::run_shutter(common + "--refinement-map " + (dir / "map_%04d.png") +
+                                " --stats " + (dir / "stats.json") + " -o " +
+                                (dir / "f_%04d.exr"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* name : {"map_0030.png", "map_0031.png", "f_0030.exr", "f_0031.exr"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  }
+  std::ifstream stats(dir / "stats.json");
+  const std::string text((std::istreambuf_iterator<char>(stats)), {});
+  // Possible: every lattice position at level 3 of every 16x16 tile (tiles 16 or 4 rows high).
+  const std::uint64_t possible = 4 * (2 * lattice_positions(16, 16, 3) + lattice_positions(16, 4, 3));
+  EXPECT_NE(text.find("\"possible_samples\": " + std::to_string(possible)), std::string::npos)
+      << text.substr(0, 2000);
+  r = testing::run_shutter(common + "--filter tent -o " + (dir / "g_%04d.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("needs --filter box"), std::string::npos) << r.output;
+  r = testing::run_shutter(common + "--refiner progressive --pattern hammersley -o " +
+                           (dir / "h_%04d.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("hammersley is not"), std::string::npos) << r.output;
+  r = testing::run_shutter(common + "--refinement-map " + (dir / "one.png") + " -o " +
+                           (dir / "k_%04d.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("give a pattern"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace shutter
