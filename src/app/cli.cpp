@@ -19,6 +19,7 @@ int run_cli(int argc, char** argv) {
   add_convergence_command(app, action);
   add_compare_command(app, action);
   add_analyze_command(app, action);
+  add_bench_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

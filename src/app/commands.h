@@ -15,5 +15,6 @@ void add_samples_command(CLI::App& app, CommandAction& action);
 void add_convergence_command(CLI::App& app, CommandAction& action);
 void add_compare_command(CLI::App& app, CommandAction& action);
 void add_analyze_command(CLI::App& app, CommandAction& action);
+void add_bench_command(CLI::App& app, CommandAction& action);
 
 }  // namespace shutter

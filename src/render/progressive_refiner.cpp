@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <vector>
 
 #include "core/error.h"
@@ -25,15 +26,15 @@ constexpr int tile_size = 16;
 // RMSE of 0.0157 against exact at 16 spp on average, from 16 on 0.0053 at 18 spp.
 constexpr std::size_t trusted_agreement = 16;
 
+}  // namespace
+
 // A pixel's running estimate Σ f·w / Σ w and what the criteria know of its samples.
-struct PixelState {
+struct ProgressiveRefiner::PixelState {
   double sum[3] = {};
   double weight = 0;
   SampleSummary summary;
   int count = 0;
 };
-
-}  // namespace
 
 ProgressiveRefiner::ProgressiveRefiner(const SceneGeometry& geometry, const Pattern& pattern,
                                        const PixelFilter& filter, const RenderSettings& settings,
@@ -57,6 +58,8 @@ ProgressiveRefiner::ProgressiveRefiner(const SceneGeometry& geometry, const Patt
   }
 }
 
+ProgressiveRefiner::~ProgressiveRefiner() = default;
+
 Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -73,73 +76,93 @@ Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
   const auto initial = static_cast<std::size_t>(adaptive_.initial_spp);
   const auto most = static_cast<std::size_t>(adaptive_.max_spp);
 
-  std::vector<PixelState> pixels(static_cast<std::size_t>(width) * height);
+  const int tiles_x = (width + tile_size - 1) / tile_size;
+  const int tiles_y = (height + tile_size - 1) / tile_size;
+  // The frame's pixel states, kept between frames: allocating them afresh costs a page fault
+  // per 4 KiB, a good part of a frame at low sample counts.
+  const std::lock_guard lock(frame_state_mutex_);
+  std::vector<PixelState>& pixels = frame_state_;
+  pixels.assign(static_cast<std::size_t>(width) * height, PixelState{});
   auto state = [&](int x, int y) -> PixelState& {
     return pixels[static_cast<std::size_t>(y) * width + x];
   };
-  const int tiles_x = (width + tile_size - 1) / tile_size;
-  const int tiles_y = (height + tile_size - 1) / tile_size;
-  // One round over a tile: each pixel that `wants` more gets points [have, want) of its own
-  // set, and all of them go out together, in packets, in pixel order.
+
   struct Request {
-    int x, y;
+    PixelState* pixel;
     double dx, dy;
   };
-  auto tile_round = [&](int tile, auto&& wants, std::vector<SamplePoint>& points,
-                        std::vector<FilmSample>& film, std::vector<Request>& requests,
-                        std::vector<SampleValue>& values) {
-    film.clear();
-    requests.clear();
-    const int x0 = (tile % tiles_x) * tile_size, y0 = (tile / tiles_x) * tile_size;
-    for (int y = y0; y < std::min(y0 + tile_size, height); ++y) {
-      for (int x = x0; x < std::min(x0 + tile_size, width); ++x) {
-        PixelState& s = state(x, y);
-        const auto have = static_cast<std::size_t>(s.count);
-        const std::size_t want = wants(x, y, have);
-        if (want <= have) continue;
-        const std::size_t placed =
-            pattern_.generate(pixel_key(settings_.seed, frame, x, y), {points.data(), want});
-        for (std::size_t k = have; k < placed; ++k) {
-          const SamplePoint& p = points[k];
-          const double dx = (p.x - 0.5) * support, dy = (p.y - 0.5) * support;
-          film.push_back({.x = x + 0.5 + dx, .y = y + 0.5 + dy, .u = p.t});
-          requests.push_back({x, y, dx, dy});
-        }
-        s.count = static_cast<int>(want);
-      }
-    }
-    values.resize(film.size());
-    tracer.trace_all(film, values);
-    for (std::size_t i = 0; i < film.size(); ++i) {
-      PixelState& s = state(requests[i].x, requests[i].y);
-      const double w = filter_.weight(requests[i].dx, requests[i].dy);
-      s.sum[0] += w * values[i].color.r;
-      s.sum[1] += w * values[i].color.g;
-      s.sum[2] += w * values[i].color.b;
-      s.weight += w;
-      s.summary.add(values[i]);
-    }
-    return film.size();
-  };
-  struct Buffers {
-    std::vector<SamplePoint> points;
+  struct TileBuffers {
+    std::vector<SamplePoint> points;  // tile_size² sets of `most` points
     std::vector<FilmSample> film;
     std::vector<Request> requests;
     std::vector<SampleValue> values;
   };
-  tbb::enumerable_thread_specific<Buffers> buffers;
+  tbb::enumerable_thread_specific<TileBuffers> buffers;
+  std::atomic<std::uint64_t> traced{0};
+  std::atomic<std::int64_t> tile_nanoseconds{0}, pattern_nanoseconds{0};
+  auto nanoseconds = [](Clock::duration d) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(d).count();
+  };
   auto each_tile = [&](auto&& body) {
     tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
+      const auto tile_start = Clock::now();
       enable_flush_denormals();
-      Buffers& b = buffers.local();
-      b.points.resize(most);
-      body(tile, b.points, b.film, b.requests, b.values);
+      TileBuffers& b = buffers.local();
+      b.points.resize(static_cast<std::size_t>(tile_size) * tile_size * most);
+      const int x0 = (tile % tiles_x) * tile_size, y0 = (tile / tiles_x) * tile_size;
+      const int x1 = std::min(x0 + tile_size, width), y1 = std::min(y0 + tile_size, height);
+      body(x0, y0, x1, y1, b);
+      tile_nanoseconds.fetch_add(nanoseconds(Clock::now() - tile_start), std::memory_order_relaxed);
     });
+  };
+  // One round over a tile: each pixel that `wants` more takes points [have, want) of its own
+  // set, and all of them go out together, in packets, in pixel order.
+  auto round = [&](int x0, int y0, int x1, int y1, TileBuffers& b, auto&& wants) {
+    b.film.clear();
+    b.requests.clear();
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        PixelState& s = state(x, y);
+        const auto have = static_cast<std::size_t>(s.count);
+        const std::size_t want = wants(x, y, have);
+        if (want <= have) continue;
+        SamplePoint* points = &b.points[((y - y0) * tile_size + (x - x0)) * most];
+        if (have == 0 || have == initial) {
+          // A pixel's set is generated once per phase: progressive, so its first `initial`
+          // points are the prefix of its `most`.
+          const auto pattern_start = Clock::now();
+          pattern_.generate(pixel_key(settings_.seed, frame, x, y),
+                            {points, have == 0 ? initial : most});
+          pattern_nanoseconds.fetch_add(nanoseconds(Clock::now() - pattern_start),
+                                        std::memory_order_relaxed);
+        }
+        for (std::size_t k = have; k < want; ++k) {
+          const SamplePoint& p = points[k];
+          const double dx = (p.x - 0.5) * support, dy = (p.y - 0.5) * support;
+          b.film.push_back({.x = x + 0.5 + dx, .y = y + 0.5 + dy, .u = p.t});
+          b.requests.push_back({&s, dx, dy});
+        }
+        s.count = static_cast<int>(want);
+      }
+    }
+    b.values.resize(b.film.size());
+    tracer.trace_all(b.film, b.values);
+    for (std::size_t i = 0; i < b.film.size(); ++i) {
+      PixelState& s = *b.requests[i].pixel;
+      const double w = filter_.weight(b.requests[i].dx, b.requests[i].dy);
+      s.sum[0] += w * b.values[i].color.r;
+      s.sum[1] += w * b.values[i].color.g;
+      s.sum[2] += w * b.values[i].color.b;
+      s.weight += w;
+      s.summary.add(b.values[i]);
+    }
+    traced.fetch_add(b.film.size(), std::memory_order_relaxed);
+    return b.film.size();
   };
 
   // Initial phase: every pixel's first points.
-  each_tile([&](int tile, auto&... buffers) {
-    tile_round(tile, [&](int, int, std::size_t) { return initial; }, buffers...);
+  each_tile([&](int x0, int y0, int x1, int y1, TileBuffers& b) {
+    round(x0, y0, x1, y1, b, [&](int, int, std::size_t) { return initial; });
   });
   // Which pixels refine: those whose initial samples disagree with each other or with those
   // of the eight pixels around, decided for all before any pixel refines (so the decision
@@ -158,45 +181,43 @@ Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
     }
   });
   // Refinement phase: rounds in which each refining pixel doubles its points, the next ones
-  // of the same sequence, until its own samples agree or it holds max_spp.
-  each_tile([&](int tile, auto&... buffers) {
-    for (;;) {
-      const std::size_t taken = tile_round(
-          tile,
-          [&](int x, int y, std::size_t have) -> std::size_t {
-            if (!refine[static_cast<std::size_t>(y) * width + x] || have >= most) return 0;
-            if (have >= trusted_agreement &&
-                !state(x, y).summary.needs_refinement(adaptive_.criteria)) {
-              return 0;
-            }
-            return std::min(most, std::max(have + 1, 2 * have));
-          },
-          buffers...);
-      if (taken == 0) break;
+  // of the same sequence, until its own samples agree or it holds max_spp; then the tile's
+  // pixels are final.
+  Image image(width, height);
+  Image map = adaptive_.record_map ? Image(width, height) : Image();
+  each_tile([&](int x0, int y0, int x1, int y1, TileBuffers& b) {
+    auto wants = [&](int x, int y, std::size_t have) -> std::size_t {
+      if (!refine[static_cast<std::size_t>(y) * width + x] || have >= most) return 0;
+      if (have >= trusted_agreement &&
+          !state(x, y).summary.needs_refinement(adaptive_.criteria)) {
+        return 0;
+      }
+      return std::min(most, std::max(have + 1, 2 * have));
+    };
+    while (round(x0, y0, x1, y1, b, wants) > 0) {
+    }
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const PixelState& s = state(x, y);
+        image.at(x, y) = s.weight > 0 ? Color{static_cast<float>(s.sum[0] / s.weight),
+                                              static_cast<float>(s.sum[1] / s.weight),
+                                              static_cast<float>(s.sum[2] / s.weight)}
+                                      : geometry_.scene().background;
+        if (adaptive_.record_map) {
+          const float depth =
+              most > initial ? static_cast<float>(s.count - adaptive_.initial_spp) /
+                                   static_cast<float>(most - initial)
+                             : 0.0f;
+          map.at(x, y) = {depth, depth, depth};
+        }
+      }
     }
   });
 
-  Image image(width, height);
-  Image map = adaptive_.record_map ? Image(width, height) : Image();
-  std::uint64_t traced = 0;
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const PixelState& s = state(x, y);
-      traced += static_cast<std::uint64_t>(s.count);
-      image.at(x, y) = s.weight > 0 ? Color{static_cast<float>(s.sum[0] / s.weight),
-                                            static_cast<float>(s.sum[1] / s.weight),
-                                            static_cast<float>(s.sum[2] / s.weight)}
-                                    : geometry_.scene().background;
-      if (adaptive_.record_map) {
-        const float depth = most > initial ? static_cast<float>(s.count - adaptive_.initial_spp) /
-                                                 static_cast<float>(most - initial)
-                                           : 0.0f;
-        map.at(x, y) = {depth, depth, depth};
-      }
-    }
-  }
   if (stats) {
-    stats->samples = traced;
+    stats->samples = traced.load();
+    stats->tile_seconds = tile_nanoseconds.load() * 1e-9;
+    stats->pattern_seconds = pattern_nanoseconds.load() * 1e-9;
     stats->possible_samples = static_cast<std::uint64_t>(width) * height * most;
     stats->seconds = std::chrono::duration<double>(Clock::now() - start).count();
     stats->build_seconds = std::chrono::duration<double>(built - start).count();

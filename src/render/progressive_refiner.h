@@ -1,5 +1,8 @@
 #pragma once
 
+#include <mutex>
+#include <vector>
+
 #include "filter/pixel_filter.h"
 #include "render/adaptive_settings.h"
 #include "render/frame_integrator.h"
@@ -23,6 +26,7 @@ class ProgressiveRefiner final : public FrameIntegrator {
   ProgressiveRefiner(const SceneGeometry& geometry, const Pattern& pattern,
                      const PixelFilter& filter, const RenderSettings& settings,
                      const AdaptiveSettings& adaptive);
+  ~ProgressiveRefiner() override;
 
   Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
@@ -33,6 +37,9 @@ class ProgressiveRefiner final : public FrameIntegrator {
   RenderSettings settings_;
   AdaptiveSettings adaptive_;
   Camera camera_;
+  struct PixelState;
+  mutable std::mutex frame_state_mutex_;  // one frame at a time uses frame_state_
+  mutable std::vector<PixelState> frame_state_;
 };
 
 }  // namespace shutter

@@ -19,7 +19,7 @@ PoissonDiskPattern::PoissonDiskPattern(int dims, double relative_radius, double 
       }) {}
 
 std::size_t PoissonDiskPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
-  return place_precomputed(*sets_.get(out.size()), key, dims_,
+  return place_precomputed(sets_.get(out.size()), key, dims_,
                            randomization_ == Randomization::ToroidalShift, out);
 }
 
@@ -31,7 +31,7 @@ BestCandidatePattern::BestCandidatePattern(int dims, int quality, Randomization 
       }) {}
 
 std::size_t BestCandidatePattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
-  return place_precomputed(*sets_.get(out.size()), key, dims_,
+  return place_precomputed(sets_.get(out.size()), key, dims_,
                            randomization_ == Randomization::ToroidalShift, out);
 }
 

@@ -95,10 +95,9 @@ ConstructedPattern::ConstructedPattern(std::string name, int dims, PatternTraits
 std::size_t ConstructedPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
   const bool randomized = randomization_ != Randomization::None;
   if (scrambling_ == Scrambling::ToroidalShift || !randomized) {
-    return place_precomputed(*raw_.get(out.size()), key, dims_, randomized, out);
+    return place_precomputed(raw_.get(out.size()), key, dims_, randomized, out);
   }
-  const auto pool = reversed_.get(out.size());
-  const auto& raw = pool->front();
+  const auto& raw = reversed_.get(out.size()).front();
   std::uint32_t seeds[3];
   for (int d = 0; d < 3; ++d) seeds[d] = static_cast<std::uint32_t>(hash_combine(key, d + 1));
   auto scramble = [](double v, std::uint32_t seed) {

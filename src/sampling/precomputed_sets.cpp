@@ -7,16 +7,18 @@
 
 namespace shutter {
 
-std::shared_ptr<const PrecomputedSets::Pool> PrecomputedSets::get(std::size_t n) const {
-  std::lock_guard lock(mutex_);
-  auto& slot = pools_[n];
-  if (!slot) {
-    auto pool = std::make_shared<Pool>();
-    // Seeds do not depend on n, so a progressive design of n points is a prefix of one of 2n.
-    for (std::size_t i = 0; i < pool_size_; ++i) pool->push_back(builder_(n, mix64(i + 1)));
-    slot = std::move(pool);
+const PrecomputedSets::Pool& PrecomputedSets::get(std::size_t n) const {
+  if (const Entry* last = last_.load(std::memory_order_acquire); last && last->n == n) {
+    return last->pool;
   }
-  return slot;
+  std::lock_guard lock(mutex_);
+  auto [it, inserted] = pools_.try_emplace(n, Entry{n, {}});
+  if (inserted) {
+    // Seeds do not depend on n, so a progressive design of n points is a prefix of one of 2n.
+    for (std::size_t i = 0; i < pool_size_; ++i) it->second.pool.push_back(builder_(n, mix64(i + 1)));
+  }
+  last_.store(&it->second, std::memory_order_release);
+  return it->second.pool;
 }
 
 std::size_t place_precomputed(const PrecomputedSets::Pool& pool, std::uint64_t key, int dims,

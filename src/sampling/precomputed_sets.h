@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -13,8 +14,10 @@
 namespace shutter {
 
 // A small pool of point sets per size n, built on first use with fixed seeds and then shared
-// by every pixel and thread. Building blocks the other callers of the same pool until done
-// (once per size per run); reads after that take a mutex briefly and copy nothing.
+// by every pixel and thread, for the object's lifetime. Building blocks the other callers of
+// the same pool until done (once per size per run). Every pixel asks, so asking again for the
+// size asked last writes nothing shared: no lock, no reference count, no cache line bouncing
+// between the cores.
 class PrecomputedSets {
  public:
   using Set = std::vector<SamplePoint>;
@@ -24,13 +27,18 @@ class PrecomputedSets {
   PrecomputedSets(std::size_t pool_size, Builder builder)
       : pool_size_(pool_size), builder_(std::move(builder)) {}
 
-  std::shared_ptr<const Pool> get(std::size_t n) const;
+  const Pool& get(std::size_t n) const;
 
  private:
+  struct Entry {
+    std::size_t n;
+    Pool pool;
+  };
   std::size_t pool_size_;
   Builder builder_;
   mutable std::mutex mutex_;
-  mutable std::map<std::size_t, std::shared_ptr<const Pool>> pools_;
+  mutable std::map<std::size_t, Entry> pools_;  // map nodes never move
+  mutable std::atomic<const Entry*> last_{nullptr};
 };
 
 // Copies set number (key mod pool size) of the pool into out, toroidally shifted by a vector

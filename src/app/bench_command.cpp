@@ -1,0 +1,151 @@
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "app/bench_modes.h"
+#include "app/bench_support.h"
+#include "app/commands.h"
+#include "io/whole_file.h"
+#include "render/embree_device.h"
+
+namespace shutter {
+
+namespace {
+
+// The matrix: which methods, at which settings, on which scenes and frames.
+struct Matrix {
+  std::vector<std::pair<std::string, std::vector<std::int64_t>>> scenes;
+  std::vector<BenchMethod> methods;
+  std::vector<double> shutter_angles;
+  int width, height;
+};
+
+std::vector<std::int64_t> frames(std::int64_t first, int count) {
+  std::vector<std::int64_t> f;
+  for (int i = 0; i < count; ++i) f.push_back(first + i);
+  return f;
+}
+
+Matrix make_matrix(bool full) {
+  Matrix m;
+  const int frame_count = full ? 4 : 2;
+  // Frames where the wheel turns fast (past the first frozen speed), the fence moves about
+  // one picket spacing per frame, and the checkerboard recedes.
+  m.scenes = {{"wagon_wheel", frames(40, frame_count)},
+              {"picket_fence", frames(20, frame_count)},
+              {"checkerboard", frames(10, frame_count)}};
+  m.width = full ? 320 : 160;
+  m.height = full ? 180 : 90;
+  m.shutter_angles = full ? std::vector<double>{360, 180} : std::vector<double>{360};
+  std::vector<int> spps;
+  for (int n = 1; n <= (full ? 1024 : 64); n *= full ? 2 : 4) spps.push_back(n);
+  std::vector<std::pair<std::string, bool>> patterns = {
+      {"regular", false}, {"random", false}, {"jittered", false}, {"jittered", true},
+      {"n-rooks", false}, {"halton", false}, {"sobol", false}};
+  if (full) {
+    patterns = {};
+    for (const auto& name : pattern_names()) patterns.push_back({name, false});
+    for (const char* name : {"jittered", "halton", "sobol", "best-candidate"}) {
+      patterns.push_back({name, true});
+    }
+  }
+  for (const auto& [name, padded] : patterns) {
+    for (int spp : spps) {
+      m.methods.push_back({.label = name + (padded ? "-padded" : ""),
+                           .pattern = {.name = name, .dims = 3, .padded = padded},
+                           .spp = spp,
+                           .parameter = spp});
+    }
+  }
+  for (int most = 16; most <= (full ? 1024 : 256); most *= full ? 2 : 4) {
+    m.methods.push_back({.label = "adaptive-progressive-sobol",
+                         .integrator = "adaptive",
+                         .pattern = {.name = "sobol", .dims = 3},
+                         .adaptive = {.refiner = Refiner::progressive, .max_spp = most},
+                         .parameter = most});
+  }
+  for (int level = full ? 0 : 1; level <= (full ? 5 : 3); ++level) {
+    m.methods.push_back({.label = "adaptive-corners",
+                         .integrator = "adaptive",
+                         .adaptive = {.refiner = Refiner::corners, .max_level = level},
+                         .parameter = level});
+  }
+  return m;
+}
+
+void run_matrix(const BenchOptions& o, int threads) {
+  const Matrix m = make_matrix(o.full);
+  std::ostringstream csv;
+  csv << "scene,reference,method,integrator,pattern,padded,parameter,spp_mean,shutter_angle,"
+         "width,height,frames,threads,wall_seconds,cpu_seconds,samples,samples_per_second,"
+         "rmse,psnr,flicker\n";
+  for (double angle : m.shutter_angles) {
+    for (const auto& [name, frame_list] : m.scenes) {
+      const RenderSettings settings{.width = m.width, .height = m.height, .seed = o.seed,
+                                    .shutter = Shutter(0, angle / 360)};
+      const BenchScene scene = load_bench_scene(o.scenes_dir, name, frame_list, settings, o.cache);
+      EmbreeDevice device;
+      const SceneGeometry geometry(device, scene.scene);
+      for (const BenchMethod& method : m.methods) {
+        const BenchResult r = run_bench_method(method, scene, geometry);
+        const double pixels =
+            static_cast<double>(m.width) * m.height * static_cast<double>(frame_list.size());
+        char row[512];
+        std::snprintf(row, sizeof row,
+                      "%s,%s,%s,%s,%s,%d,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
+                      "%.6g\n",
+                      name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
+                      method.integrator.c_str(), method.pattern.name.c_str(),
+                      method.pattern.padded ? 1 : 0, method.parameter, r.samples / pixels, angle,
+                      m.width, m.height, frame_list.size(), threads, r.wall_seconds,
+                      r.cpu_seconds, static_cast<unsigned long long>(r.samples),
+                      r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr,
+                      r.flicker);
+        csv << row;
+        if (!o.quiet) {
+          std::fprintf(stderr, "%-13s %4g° %-27s %5d  %8.4f s  rmse %.5f\n", name.c_str(),
+                       angle, method.label.c_str(), method.parameter, r.wall_seconds, r.rmse);
+        }
+      }
+    }
+  }
+  write_whole_file(o.output, csv.str());
+}
+
+void run_bench(const BenchOptions& o) {
+  const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(threads));
+  if (o.efficiency) return run_efficiency_bench(o);
+  if (o.against_pbrt) return run_pbrt_comparison(o);
+  run_matrix(o, threads);
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Measure speed against accuracy: a matrix of scenes, methods and sample counts");
+  cmd->add_option("-o,--output", o->output, "CSV (matrix) or table (other modes) to write")
+      ->capture_default_str();
+  cmd->add_flag("--full", o->full,
+                "The large matrix the charts come from (320x180, 4 frames, 1-1024 spp, every "
+                "pattern, two shutters)");
+  cmd->add_flag("--efficiency", o->efficiency,
+                "Instead: the renderer against a bare Embree packet loop, phases and memory");
+  cmd->add_flag("--against-pbrt", o->against_pbrt,
+                "Instead: time to pbrt-v3's errors on scenes/benchmark_wheel.toml");
+  cmd->add_option("--scenes", o->scenes_dir, "Folder of the scenes")->capture_default_str();
+  cmd->add_option("--cache", o->cache, "Folder for cached stochastic references")
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--seed", o->seed, "Seed of every method's samples");
+  cmd->add_flag("-q,--quiet", o->quiet, "No line per run");
+  cmd->callback([&action, o] { action = [o] { run_bench(*o); }; });
+}
+
+}  // namespace shutter

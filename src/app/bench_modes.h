@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace shutter {
+
+struct BenchOptions {
+  std::string output = "bench.csv";
+  bool full = false;
+  bool efficiency = false;
+  bool against_pbrt = false;
+  std::string scenes_dir = "scenes";
+  std::string cache = "bench-cache";
+  int threads = 0;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+// `shutter bench --efficiency`: the renderer's samples/s against the bare Embree packet loop
+// on the same rays, at 1 and 2 threads; time per phase; peak memory at 10 and 100 frames.
+void run_efficiency_bench(const BenchOptions& options);
+
+// `shutter bench --against-pbrt`: the time shutter needs to reach pbrt-v3's errors on the
+// benchmark wheel, and the ratio to pbrt's times.
+void run_pbrt_comparison(const BenchOptions& options);
+
+}  // namespace shutter

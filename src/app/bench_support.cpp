@@ -1,0 +1,117 @@
+#include "app/bench_support.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/image_metrics.h"
+#include "core/error.h"
+#include "io/image_file.h"
+#include "render/corner_refiner.h"
+#include "render/exact_renderer.h"
+#include "render/progressive_refiner.h"
+#include "scene/scene_loader.h"
+
+namespace shutter {
+
+namespace {
+
+constexpr int stochastic_reference_spp = 65536;
+
+std::string reference_path(const std::string& cache_dir, const std::string& name,
+                           const RenderSettings& s, std::int64_t frame) {
+  char text[256];
+  std::snprintf(text, sizeof text, "%s/%s_%dx%d_open%.4f_close%.4f_seed%llu_%04lld.exr",
+                cache_dir.c_str(), name.c_str(), s.width, s.height, s.shutter.open(),
+                s.shutter.close(), static_cast<unsigned long long>(s.seed),
+                static_cast<long long>(frame));
+  return text;
+}
+
+std::unique_ptr<FrameIntegrator> make_integrator(const BenchMethod& m,
+                                                 const SceneGeometry& geometry,
+                                                 const Pattern& pattern, const PixelFilter& box,
+                                                 RenderSettings settings) {
+  settings.samples_per_pixel = m.spp;
+  if (m.integrator == "pattern") {
+    return std::make_unique<FrameRenderer>(geometry, pattern, box, settings);
+  }
+  if (m.adaptive.refiner == Refiner::progressive) {
+    return std::make_unique<ProgressiveRefiner>(geometry, pattern, box, settings, m.adaptive);
+  }
+  return std::make_unique<CornerRefiner>(geometry, settings, m.adaptive);
+}
+
+}  // namespace
+
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& name,
+                            std::vector<std::int64_t> frames, const RenderSettings& settings,
+                            const std::string& cache_dir) {
+  BenchScene b{.name = name,
+               .scene = load_scene(scenes_dir + "/" + name + ".toml"),
+               .frames = std::move(frames),
+               .settings = settings};
+  const BoxFilter box;
+  if (ExactRenderer::unsupported(b.scene, box).empty()) {
+    b.reference_kind = "exact";
+    const ExactRenderer exact(b.scene, settings.width, settings.height, settings.shutter, box);
+    for (std::int64_t f : b.frames) b.reference.push_back(exact.render(f));
+    return b;
+  }
+  b.reference_kind = std::to_string(stochastic_reference_spp) + " spp";
+  std::filesystem::create_directories(cache_dir);
+  EmbreeDevice device;
+  const SceneGeometry geometry(device, b.scene);
+  const auto jittered = make_pattern({.name = "jittered", .dims = 3});
+  RenderSettings reference_settings = settings;
+  reference_settings.samples_per_pixel = stochastic_reference_spp;
+  // A seed of its own, so the reference's noise is independent of every method's.
+  reference_settings.seed = settings.seed + 0x5eed;
+  const FrameRenderer renderer(geometry, *jittered, box, reference_settings);
+  for (std::int64_t f : b.frames) {
+    const std::string path = reference_path(cache_dir, name, reference_settings, f);
+    if (!std::filesystem::exists(path)) {
+      std::fprintf(stderr, "bench: computing the %d-spp reference %s\n",
+                   stochastic_reference_spp, path.c_str());
+      write_image(path, renderer.render(f));
+    }
+    b.reference.push_back(read_image(path));
+  }
+  return b;
+}
+
+BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
+                             const SceneGeometry& geometry) {
+  const auto pattern = make_pattern(method.pattern);
+  const BoxFilter box;
+  const auto integrator = make_integrator(method, geometry, *pattern, box, scene.settings);
+  SequenceError error;
+  BenchResult r;
+  const double cpu_start = process_cpu_seconds();
+  double wall = 0;
+  for (std::size_t i = 0; i < scene.frames.size(); ++i) {
+    FrameStats stats;
+    const auto start = std::chrono::steady_clock::now();
+    const Image frame = integrator->render(scene.frames[i], &stats);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.samples += stats.samples;
+    error.add(frame, scene.reference[i]);
+  }
+  r.cpu_seconds = process_cpu_seconds() - cpu_start;
+  r.wall_seconds = wall;
+  r.rmse = error.overall().rmse;
+  r.psnr = error.overall().psnr;
+  r.flicker = error.flicker();
+  return r;
+}
+
+}  // namespace shutter

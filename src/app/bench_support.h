@@ -1,0 +1,58 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "filter/pixel_filter.h"
+#include "render/adaptive_settings.h"
+#include "render/frame_integrator.h"
+#include "render/frame_renderer.h"
+#include "render/scene_geometry.h"
+#include "sampling/pattern_factory.h"
+#include "scene/scene.h"
+
+namespace shutter {
+
+// One way of rendering a frame that `shutter bench` measures: a pattern at some spp, or an
+// adaptive refiner at some setting.
+struct BenchMethod {
+  std::string label;                // the chart's line: "jittered", "adaptive-corners", ...
+  std::string integrator = "pattern";  // pattern or adaptive
+  PatternSpec pattern;
+  int spp = 16;
+  AdaptiveSettings adaptive;
+  int parameter = 16;  // what the line varies: spp, max_spp or max_level
+};
+
+// A scene with the frames and shutter a benchmark renders, and its reference frames.
+struct BenchScene {
+  std::string name;
+  Scene scene;
+  std::vector<std::int64_t> frames;
+  RenderSettings settings;          // resolution, shutter, seed; spp set per method
+  std::string reference_kind;       // "exact" or "65536 spp"
+  std::vector<Image> reference;
+};
+
+// Loads scenes/<name>.toml and its reference: the exact integrator's where it can, else a
+// 65,536-spp jittered render, cached in cache_dir (computed once per scene, size, frames and
+// shutter).
+BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& name,
+                            std::vector<std::int64_t> frames, const RenderSettings& settings,
+                            const std::string& cache_dir);
+
+struct BenchResult {
+  double wall_seconds = 0, cpu_seconds = 0;
+  std::uint64_t samples = 0;
+  double rmse = 0, psnr = 0, flicker = 0;
+};
+
+// Renders the scene's frames with the method (no output written) and measures it.
+BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
+                             const SceneGeometry& geometry);
+
+double process_cpu_seconds();
+
+}  // namespace shutter
