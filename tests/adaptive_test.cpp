@@ -267,6 +267,31 @@ TEST(ProgressiveRefiner, FollowsTheBlurredSpokesAndBeatsNRooksAtEqualSamples) {
   EXPECT_LT(frame_error(adaptive, exact).rmse, frame_error(rooks, exact).rmse);
 }
 
+// Only the variance criterion ends a refining pixel's rounds before max_spp: a loose threshold
+// stops more pixels sooner than a tight one, and without it every refining pixel takes all.
+TEST(ProgressiveRefiner, TheVarianceCriterionStopsPixelsByTheirStandardError) {
+  const Scene scene = testing::wheel_scene(2.0, 64, 36);
+  EmbreeDevice device;
+  SceneGeometry geometry(device, scene);
+  const auto sobol = make_pattern({.name = "sobol", .dims = 3});
+  const BoxFilter box;
+  const RenderSettings settings{.width = 64, .height = 36, .shutter = Shutter::from_angle(360)};
+  auto samples = [&](RefinementCriteria criteria) {
+    const ProgressiveRefiner refiner(geometry, *sobol, box, settings,
+                                     {.criteria = criteria, .max_spp = 256});
+    FrameStats stats;
+    refiner.render(2, &stats);
+    return stats.samples;
+  };
+  RefinementCriteria loose{.contrast = true, .variance = true, .variance_threshold = 0.05};
+  RefinementCriteria tight = loose;
+  tight.variance_threshold = 0.005;
+  RefinementCriteria none_stops = loose;
+  none_stops.variance = false;
+  EXPECT_LT(samples(loose), samples(tight));
+  EXPECT_LT(samples(tight), samples(none_stops));
+}
+
 TEST(ProgressiveRefiner, RefusesAPatternThatIsNotProgressive) {
   const Scene scene = testing::wheel_scene(1.0);
   EmbreeDevice device;

@@ -15,11 +15,11 @@ namespace shutter {
 
 // Refiner B of the `adaptive` integrator: every pixel takes the first initial_spp points of
 // its own progressive pattern (the pattern integrator's mapping onto filter support and
-// shutter); where the criteria see its samples disagree with each other or with the eight
-// neighbours' initial samples, it takes the next points of the same sequence, doubling its
-// count each round, until its own samples agree (counted only from 16 samples on) or it
-// holds max_spp. No sample is dropped or taken twice. Needs a progressive pattern: every
-// prefix of its set must be a good set.
+// shutter); where the criteria see the initial samples disagree within two pixels of it, it
+// takes the next points of the same sequence, doubling its count each round, up to max_spp,
+// or until the variance criterion (when on) finds its standard error small enough. No
+// sample is dropped or taken twice. Needs a progressive pattern: every prefix of its set must
+// be a good set.
 class ProgressiveRefiner final : public FrameIntegrator {
  public:
   // Throws InputError when the pattern is not progressive.
