@@ -86,6 +86,28 @@ void run_efficiency_bench(const BenchOptions& o) {
   char line[512];
   out << "# shutter bench --efficiency: wagon wheel, frames 40-49, 16 jittered samples per "
          "pixel, 360-degree shutter\n\n";
+  // Memory first, before anything else has raised the peak: a 1280x720 render streaming to
+  // H.264, peak resident memory after 10 frames and after 100.
+  const RenderSettings streaming{.width = 1280, .height = 720, .samples_per_pixel = 16,
+                                 .seed = o.seed, .shutter = Shutter::from_angle(360)};
+  const BoxFilter box;
+  const FrameRenderer renderer(geometry, *jittered, box, streaming);
+  const std::string video = o.cache + "/memory.mp4";
+  {
+    auto sink = make_sink(video, {.width = 1280, .height = 720, .fps = 24});
+    double at_10 = 0;
+    for (int f = 0; f < 100; ++f) {
+      sink->write(f, renderer.render(f));
+      if (f == 9) at_10 = peak_resident_mib();
+    }
+    sink->finish();
+    std::snprintf(line, sizeof line,
+                  "Peak resident memory, 1280x720 to H.264: %.0f MiB after 10 frames, %.0f MiB "
+                  "after 100.\n\n",
+                  at_10, peak_resident_mib());
+    out << line;
+  }
+  std::filesystem::remove(video);
   out << "| resolution | threads | renderer M samples/s | bare rtcIntersect16 M rays/s | "
          "efficiency | s/frame | build | pattern | trace+filter | encode H.264 | encode FFV1 |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -120,28 +142,6 @@ void run_efficiency_bench(const BenchOptions& o) {
     }
   }
 
-  // Memory: a 1280x720 render streaming to H.264, peak resident memory after 10 frames and
-  // after 100.
-  const RenderSettings settings{.width = 1280, .height = 720, .samples_per_pixel = 16,
-                                .seed = o.seed, .shutter = Shutter::from_angle(360)};
-  const BoxFilter box;
-  const FrameRenderer renderer(geometry, *jittered, box, settings);
-  const std::string video = o.cache + "/memory.mp4";
-  {
-    auto sink = make_sink(video, {.width = 1280, .height = 720, .fps = 24});
-    double at_10 = 0;
-    for (int f = 0; f < 100; ++f) {
-      sink->write(f, renderer.render(f));
-      if (f == 9) at_10 = peak_resident_mib();
-    }
-    sink->finish();
-    std::snprintf(line, sizeof line,
-                  "\nPeak resident memory, 1280x720 to H.264: %.0f MiB after 10 frames, %.0f MiB "
-                  "after 100.\n",
-                  at_10, peak_resident_mib());
-    out << line;
-  }
-  std::filesystem::remove(video);
   std::fputs(out.str().c_str(), stdout);
   write_whole_file(o.output, out.str());
 }

@@ -48,7 +48,7 @@ void run_pbrt_comparison(const BenchOptions& o) {
     for (BenchMethod method : methods) {
       // The smallest power-of-two sample count (or max_spp) that reaches pbrt's error; the
       // time is the best of three runs of it.
-      for (int n = 1; n <= 65536; n *= 2) {
+      for (int n = 1; n <= 8192; n *= 2) {
         method.spp = n;
         method.adaptive.max_spp = std::max(n, method.adaptive.initial_spp);
         method.parameter = n;
