@@ -9,3 +9,11 @@ target_compile_definitions(shutter_tests PRIVATE
   SHUTTER_BINARY="$<TARGET_FILE:shutter>")
 add_dependencies(shutter_tests shutter)
 gtest_discover_tests(shutter_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# A single-node Slurm cluster started by the test itself (tests/slurm/array_test.sh); skipped,
+# with the reason, where the scheduler cannot start. Serial: it runs its own daemons.
+add_test(NAME Slurm.ArrayEqualsASingleProcess
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/array_test.sh $<TARGET_FILE:shutter>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.ArrayEqualsASingleProcess PROPERTIES
+  SKIP_RETURN_CODE 77 LABELS slurm RUN_SERIAL TRUE TIMEOUT 300)

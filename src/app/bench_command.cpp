@@ -18,7 +18,7 @@ namespace {
 struct Matrix {
   std::vector<std::pair<std::string, std::vector<std::int64_t>>> scenes;
   std::vector<BenchMethod> methods;
-  std::vector<double> shutter_angles;
+  double shutter_angle = 360;  // open for the whole frame: where motion blur matters most
   int width, height;
 };
 
@@ -30,7 +30,7 @@ std::vector<std::int64_t> frames(std::int64_t first, int count) {
 
 Matrix make_matrix(bool full) {
   Matrix m;
-  const int frame_count = full ? 4 : 2;
+  const int frame_count = 2;
   // Frames where the wheel turns fast (past the first frozen speed), the fence moves about
   // one picket spacing per frame, and the checkerboard recedes.
   m.scenes = {{"wagon_wheel", frames(40, frame_count)},
@@ -38,9 +38,8 @@ Matrix make_matrix(bool full) {
               {"checkerboard", frames(10, frame_count)}};
   m.width = full ? 320 : 160;
   m.height = full ? 180 : 90;
-  m.shutter_angles = full ? std::vector<double>{360, 180} : std::vector<double>{360};
   std::vector<int> spps;
-  for (int n = 1; n <= (full ? 1024 : 64); n *= full ? 2 : 4) spps.push_back(n);
+  for (int n = 1; n <= (full ? 256 : 64); n *= full ? 2 : 4) spps.push_back(n);
   std::vector<std::pair<std::string, bool>> patterns = {
       {"regular", false}, {"random", false}, {"jittered", false}, {"jittered", true},
       {"n-rooks", false}, {"halton", false}, {"sobol", false}};
@@ -66,7 +65,7 @@ Matrix make_matrix(bool full) {
                          .adaptive = {.refiner = Refiner::progressive, .max_spp = most},
                          .parameter = most});
   }
-  for (int level = full ? 0 : 1; level <= (full ? 5 : 3); ++level) {
+  for (int level = full ? 0 : 1; level <= (full ? 4 : 3); ++level) {
     m.methods.push_back({.label = "adaptive-corners",
                          .integrator = "adaptive",
                          .adaptive = {.refiner = Refiner::corners, .max_level = level},
@@ -81,33 +80,31 @@ void run_matrix(const BenchOptions& o, int threads) {
   csv << "scene,reference,method,integrator,pattern,padded,parameter,spp_mean,shutter_angle,"
          "width,height,frames,threads,wall_seconds,cpu_seconds,samples,samples_per_second,"
          "rmse,psnr,flicker\n";
-  for (double angle : m.shutter_angles) {
-    for (const auto& [name, frame_list] : m.scenes) {
-      const RenderSettings settings{.width = m.width, .height = m.height, .seed = o.seed,
-                                    .shutter = Shutter(0, angle / 360)};
-      const BenchScene scene = load_bench_scene(o.scenes_dir, name, frame_list, settings, o.cache);
-      EmbreeDevice device;
-      const SceneGeometry geometry(device, scene.scene);
-      for (const BenchMethod& method : m.methods) {
-        const BenchResult r = run_bench_method(method, scene, geometry);
-        const double pixels =
-            static_cast<double>(m.width) * m.height * static_cast<double>(frame_list.size());
-        char row[512];
-        std::snprintf(row, sizeof row,
-                      "%s,%s,%s,%s,%s,%d,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
-                      "%.6g\n",
-                      name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
-                      method.integrator.c_str(), method.pattern.name.c_str(),
-                      method.pattern.padded ? 1 : 0, method.parameter, r.samples / pixels, angle,
-                      m.width, m.height, frame_list.size(), threads, r.wall_seconds,
-                      r.cpu_seconds, static_cast<unsigned long long>(r.samples),
-                      r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr,
-                      r.flicker);
-        csv << row;
-        if (!o.quiet) {
-          std::fprintf(stderr, "%-13s %4g° %-27s %5d  %8.4f s  rmse %.5f\n", name.c_str(),
-                       angle, method.label.c_str(), method.parameter, r.wall_seconds, r.rmse);
-        }
+  const double angle = m.shutter_angle;
+  for (const auto& [name, frame_list] : m.scenes) {
+    const RenderSettings settings{
+        .width = m.width, .height = m.height, .seed = o.seed, .shutter = Shutter(0, angle / 360)};
+    const BenchScene scene = load_bench_scene(o.scenes_dir, name, frame_list, settings, o.cache);
+    EmbreeDevice device;
+    const SceneGeometry geometry(device, scene.scene);
+    for (const BenchMethod& method : m.methods) {
+      const BenchResult r = run_bench_method(method, scene, geometry);
+      const double pixels =
+          static_cast<double>(m.width) * m.height * static_cast<double>(frame_list.size());
+      char row[512];
+      std::snprintf(
+          row, sizeof row,
+          "%s,%s,%s,%s,%s,%d,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
+          "%.6g\n",
+          name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
+          method.integrator.c_str(), method.pattern.name.c_str(), method.pattern.padded ? 1 : 0,
+          method.parameter, r.samples / pixels, angle, m.width, m.height, frame_list.size(),
+          threads, r.wall_seconds, r.cpu_seconds, static_cast<unsigned long long>(r.samples),
+          r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr, r.flicker);
+      csv << row;
+      if (!o.quiet) {
+        std::fprintf(stderr, "%-13s %4g° %-27s %5d  %8.4f s  rmse %.5f\n", name.c_str(), angle,
+                     method.label.c_str(), method.parameter, r.wall_seconds, r.rmse);
       }
     }
   }
@@ -132,8 +129,8 @@ void add_bench_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("-o,--output", o->output, "CSV (matrix) or table (other modes) to write")
       ->capture_default_str();
   cmd->add_flag("--full", o->full,
-                "The large matrix the charts come from (320x180, 4 frames, 1-1024 spp, every "
-                "pattern, two shutters)");
+                "The larger matrix the README's charts come from (320x180, every pattern, "
+                "1-256 spp)");
   cmd->add_flag("--efficiency", o->efficiency,
                 "Instead: the renderer against a bare Embree packet loop, phases and memory");
   cmd->add_flag("--against-pbrt", o->against_pbrt,

@@ -87,7 +87,8 @@ void run_efficiency_bench(const BenchOptions& o) {
   out << "# shutter bench --efficiency: wagon wheel, frames 40-49, 16 jittered samples per "
          "pixel, 360-degree shutter\n\n";
   // Memory first, before anything else has raised the peak: a 1280x720 render streaming to
-  // H.264, peak resident memory after 10 frames and after 100.
+  // H.264, peak resident memory after 10, 50 and 100 frames. (libx264 holds up to about 40
+  // frames for its lookahead, so the peak settles after those.)
   const RenderSettings streaming{.width = 1280, .height = 720, .samples_per_pixel = 16,
                                  .seed = o.seed, .shutter = Shutter::from_angle(360)};
   const BoxFilter box;
@@ -95,16 +96,17 @@ void run_efficiency_bench(const BenchOptions& o) {
   const std::string video = o.cache + "/memory.mp4";
   {
     auto sink = make_sink(video, {.width = 1280, .height = 720, .fps = 24});
-    double at_10 = 0;
+    double at_10 = 0, at_50 = 0;
     for (int f = 0; f < 100; ++f) {
       sink->write(f, renderer.render(f));
       if (f == 9) at_10 = peak_resident_mib();
+      if (f == 49) at_50 = peak_resident_mib();
     }
     sink->finish();
     std::snprintf(line, sizeof line,
                   "Peak resident memory, 1280x720 to H.264: %.0f MiB after 10 frames, %.0f MiB "
-                  "after 100.\n\n",
-                  at_10, peak_resident_mib());
+                  "after 50, %.0f MiB after 100.\n\n",
+                  at_10, at_50, peak_resident_mib());
     out << line;
   }
   std::filesystem::remove(video);

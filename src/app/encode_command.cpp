@@ -1,3 +1,6 @@
+#include <limits>
+
+#include "anim/frame_range.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "io/frame_source.h"
@@ -12,10 +15,18 @@ struct EncodeOptions {
   std::string output;
   double fps = 0;
   int crf = 18;
+  std::string frames;
 };
 
 void run_encode(const EncodeOptions& o) {
-  auto source = open_frames(o.input);
+  std::optional<ExpectedFrames> expected;
+  if (!o.frames.empty()) {
+    // The frame range syntax of render; no scene bounds it here.
+    const FrameRange range =
+        parse_frame_range(o.frames, std::numeric_limits<std::int32_t>::max());
+    expected = ExpectedFrames{range.first, range.last};
+  }
+  auto source = open_frames(o.input, expected);
   auto first = source->next();
   if (!first) throw InputError(o.input + ": no frames");
   const double fps = o.fps > 0 ? o.fps : (source->fps() > 0 ? source->fps() : 24.0);
@@ -41,6 +52,8 @@ void add_encode_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--fps", o->fps, "Frames per second (default: the input's, else 24)")
       ->check(CLI::Range(0.001, 1000.0));
   cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));
+  cmd->add_option("--frames", o->frames,
+                  "Sequences: the frames A-B that must all be there (shards rendered apart)");
   cmd->callback([&action, o] { action = [o] { run_encode(*o); }; });
 }
 

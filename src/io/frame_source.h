@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,8 +20,14 @@ class FrameSource {
 };
 
 // A path with %d (frame_%04d.png) is a sequence: it must have no missing or duplicated frame
-// numbers between its first and last file, or the error lists them. An image file (.exr, .png,
+// numbers between its first and last file, or the error lists them. With `expected`, it must
+// hold exactly those frames (files outside the range are left out), so that assembling shards
+// rendered apart notices a shard that is missing at either end. An image file (.exr, .png,
 // ...) is a one-frame sequence. Anything else is decoded as a video.
-std::unique_ptr<FrameSource> open_frames(const std::string& path);
+struct ExpectedFrames {
+  std::int64_t first = 0, last = 0;
+};
+std::unique_ptr<FrameSource> open_frames(const std::string& path,
+                                         std::optional<ExpectedFrames> expected = std::nullopt);
 
 }  // namespace shutter
