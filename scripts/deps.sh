@@ -12,6 +12,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   fonts-dejavu-core gnuplot-nox
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 
 missing=()

@@ -25,7 +25,9 @@ SampleValue probe(const FrameScene& scene, double x, double y, double tau = 0) {
   rays.hit.geomID[0] = RTC_INVALID_GEOMETRY_ID;
   rays.hit.instID[0][0] = RTC_INVALID_GEOMETRY_ID;
   scene.intersect(valid, rays);
-  return scene.shade(rays, 0);
+  SampleValue value;
+  scene.shade(rays, 0, value);
+  return value;
 }
 
 class WheelGeometry : public ::testing::Test {

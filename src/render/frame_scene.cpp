@@ -122,12 +122,17 @@ void FrameScene::intersect(const int* valid, RTCRayHit16& rays) const {
   rtcIntersect16(valid, scene_, &context, &rays);
 }
 
-SampleValue FrameScene::shade(const RTCRayHit16& rays, int lane) const {
+void FrameScene::shade(const RTCRayHit16& rays, int lane, SampleValue& value) const {
   const unsigned geom = rays.hit.geomID[lane];
-  if (geom == RTC_INVALID_GEOMETRY_ID) return {.color = background_};
+  if (geom == RTC_INVALID_GEOMETRY_ID) {
+    value = {.color = background_};
+    return;
+  }
   const unsigned inst = rays.hit.instID[0][lane];
   const Part& part = parts_[part_of_geometry_[inst != RTC_INVALID_GEOMETRY_ID ? inst : geom]];
-  SampleValue value{.color = part.color, .object = part.object_id};
+  value.color = part.color;
+  value.object = part.object_id;
+  value.signature = 0;
   switch (part.kind) {
     case PartKind::Solid:
       break;
@@ -151,7 +156,6 @@ SampleValue FrameScene::shade(const RTCRayHit16& rays, int lane) const {
   }
   value.trace_hash = static_cast<std::uint32_t>(
       mix64((static_cast<std::uint64_t>(value.object) << 32) | value.signature));
-  return value;
 }
 
 }  // namespace shutter

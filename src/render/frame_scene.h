@@ -22,8 +22,10 @@ class FrameScene {
 
   // Intersects a packet of 16 rays; `valid` holds -1 for active lanes, 0 for the others.
   void intersect(const int* valid, RTCRayHit16& rays) const;
-  // The value of lane `lane` after intersect().
-  SampleValue shade(const RTCRayHit16& rays, int lane) const;
+  // The value of lane `lane` after intersect(), written in place: returned by value, the
+  // 24-byte struct is stored field by field and reloaded whole, a store-forwarding stall that
+  // cost the pattern integrator 15% of its speed.
+  void shade(const RTCRayHit16& rays, int lane, SampleValue& value) const;
 
   // Motion steps Embree interpolates for wheel `index` in this frame.
   int wheel_time_steps(std::size_t index) const { return wheel_steps_[index]; }

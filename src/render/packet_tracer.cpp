@@ -34,7 +34,7 @@ void PacketTracer::trace(std::span<const FilmSample> samples,
   }
   scene_.intersect(valid, rays);
   for (std::size_t lane = 0; lane < samples.size(); ++lane) {
-    values[lane] = scene_.shade(rays, static_cast<int>(lane));
+    scene_.shade(rays, static_cast<int>(lane), values[lane]);
   }
 }
 
