@@ -190,6 +190,26 @@ TEST(Outputs, AFullDiskIsAClearErrorAndLeavesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(stats));
 }
 
+// Shards assembled with --frames: a shard missing at either end is named, not silently left
+// out; frames outside the range are left out.
+TEST(Video, EncodeWithFramesNamesAShardMissingAtEitherEnd) {
+  testing::TempDir dir;
+  const std::string frames = dir / "f_%04d.png";
+  ASSERT_EQ(testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
+                                 " --resolution 32x18 --frames 2-5 --spp 1 -q -o " + frames)
+                .status,
+            0);
+  auto r = testing::run_shutter("encode " + frames + " --frames 0-6 -o " + (dir / "a.mkv"));
+  EXPECT_EQ(r.status, 2);
+  for (const char* missing : {"frame 0 missing", "frame 1 missing", "frame 6 missing"}) {
+    EXPECT_NE(r.output.find(missing), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.mkv"));
+  r = testing::run_shutter("encode " + frames + " --frames 3-4 -o " + (dir / "b.mkv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(decode(dir / "b.mkv").frames.size(), 2u);
+}
+
 TEST(Outputs, AnUnknownOutputKindListsTheKnownOnes) {
   testing::TempDir dir;
   const auto r = testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
