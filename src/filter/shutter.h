@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,16 @@ class Shutter {
   // Absolute time (seconds) of a pattern's t in [0,1) for the frame starting at frame_time.
   double time_at(double tau, double frame_time, double frame_duration) const {
     return frame_time + (open_ + warp(tau) * (close_ - open_)) * frame_duration;
+  }
+
+  // When the shutter opens and closes (seconds) for frame number `frame`, frames
+  // frame_duration apart: the interval every integrator renders that frame over.
+  struct Interval {
+    double open, close;
+  };
+  Interval interval_of(std::int64_t frame, double frame_duration) const {
+    const double frame_time = static_cast<double>(frame) * frame_duration;
+    return {time_at(0, frame_time, frame_duration), time_at(1, frame_time, frame_duration)};
   }
 
  private:

@@ -3,11 +3,11 @@
 #include <tbb/parallel_for.h>
 
 #include <chrono>
-#include <limits>
 #include <vector>
 
 #include "core/hash.h"
 #include "render/frame_scene.h"
+#include "render/packet_tracer.h"
 #include "scene/camera.h"
 
 namespace shutter {
@@ -30,12 +30,10 @@ BareTraceResult time_bare_trace_loop(const SceneGeometry& geometry, const Patter
   const int width = settings.width, height = settings.height;
   const auto spp = static_cast<std::size_t>(settings.samples_per_pixel);
   const Camera camera(geometry.scene().camera, width, height);
-  const double duration = geometry.scene().frame_duration();
-  const double frame_time = static_cast<double>(frame) * duration;
   const Shutter& shutter = settings.shutter;
-  const double open = shutter.time_at(0, frame_time, duration);
-  const double close = shutter.time_at(1, frame_time, duration);
+  const auto [open, close] = shutter.interval_of(frame, geometry.scene().frame_duration());
   const FrameScene scene(geometry, open, close);
+  const PacketTracer tracer(scene, camera, shutter, open, close);
   const double support = 2.0 * filter_radius;
 
   // Prepared outside the timing: the packets the renderer would build, block by block.
@@ -55,22 +53,10 @@ BareTraceResult time_bare_trace_loop(const SceneGeometry& geometry, const Patter
         PreparedPacket& p = packets[static_cast<std::size_t>(block) * spp + k];
         p.valid[lane] = k < placed ? -1 : 0;
         if (!p.valid[lane]) continue;
-        const double warped = shutter.instantaneous() ? 0.0 : shutter.warp(points[k].t);
-        const Ray ray = camera.ray(px + 0.5 + (points[k].x - 0.5) * support,
-                                   py + 0.5 + (points[k].y - 0.5) * support,
-                                   open + warped * (close - open));
-        p.rays.org_x[lane] = static_cast<float>(ray.origin.x);
-        p.rays.org_y[lane] = static_cast<float>(ray.origin.y);
-        p.rays.org_z[lane] = static_cast<float>(ray.origin.z);
-        p.rays.dir_x[lane] = static_cast<float>(ray.direction.x);
-        p.rays.dir_y[lane] = static_cast<float>(ray.direction.y);
-        p.rays.dir_z[lane] = static_cast<float>(ray.direction.z);
-        p.rays.tnear[lane] = 0.0f;
-        p.rays.tfar[lane] = std::numeric_limits<float>::infinity();
-        p.rays.time[lane] = static_cast<float>(warped);
-        p.rays.mask[lane] = ~0u;
-        p.rays.flags[lane] = 0;
-        p.rays.id[lane] = static_cast<unsigned>(lane);
+        tracer.prepare(p.rays, lane,
+                       {.x = px + 0.5 + (points[k].x - 0.5) * support,
+                        .y = py + 0.5 + (points[k].y - 0.5) * support,
+                        .u = points[k].t});
         ++rays;
       }
     }

@@ -125,11 +125,8 @@ Image CornerRefiner::render(std::int64_t frame, FrameStats* stats) const {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const int width = settings_.width, height = settings_.height;
-  const double duration = geometry_.scene().frame_duration();
-  const double frame_time = static_cast<double>(frame) * duration;
   const Shutter& shutter = settings_.shutter;
-  const double open = shutter.time_at(0, frame_time, duration);
-  const double close = shutter.time_at(1, frame_time, duration);
+  const auto [open, close] = shutter.interval_of(frame, geometry_.scene().frame_duration());
   const FrameScene scene(geometry_, open, close);
   const PacketTracer tracer(scene, camera_, shutter, open, close);
   const auto built = Clock::now();

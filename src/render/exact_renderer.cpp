@@ -151,10 +151,7 @@ ExactRenderer::ExactRenderer(const Scene& scene, int width, int height, const Sh
 Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const auto start = std::chrono::steady_clock::now();
   const Camera film(scene_.camera, width_, height_);
-  const double duration = scene_.frame_duration();
-  const double frame_time = static_cast<double>(frame) * duration;
-  const double open = shutter_.time_at(0, frame_time, duration);
-  const double close = shutter_.time_at(1, frame_time, duration);
+  const auto [open, close] = shutter_.interval_of(frame, scene_.frame_duration());
   const double span = close - open;
   const bool instant = shutter_.instantaneous();
   const double camera_speed = length(scene_.camera.velocity);

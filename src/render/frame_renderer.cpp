@@ -32,11 +32,8 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const auto start = std::chrono::steady_clock::now();
   const int width = settings_.width, height = settings_.height;
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
-  const double duration = geometry_.scene().frame_duration();
-  const double frame_time = static_cast<double>(frame) * duration;
   const Shutter& shutter = settings_.shutter;
-  const double open = shutter.time_at(0, frame_time, duration);
-  const double close = shutter.time_at(1, frame_time, duration);
+  const auto [open, close] = shutter.interval_of(frame, geometry_.scene().frame_duration());
   const FrameScene scene(geometry_, open, close);
   const PacketTracer tracer(scene, camera_, shutter, open, close);
   const auto built = std::chrono::steady_clock::now();

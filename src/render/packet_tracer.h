@@ -30,6 +30,10 @@ class PacketTracer {
   // samples.size() <= packet_size; values receives one value per sample.
   void trace(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
 
+  // Writes the ray of film sample s into lane `lane` of a packet: what trace() sends, and
+  // what the bare benchmark loop prepares in advance.
+  void prepare(RTCRay16& rays, int lane, const FilmSample& s) const;
+
   // Any number of samples, in consecutive packets: callers order them so that neighbours in
   // the list are neighbours on the film.
   void trace_all(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
