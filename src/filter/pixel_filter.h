@@ -21,6 +21,9 @@ class PixelFilter {
   double weight(double dx, double dy) const { return profile(dx) * profile(dy); }
   // The 1D profile g, normalised so that it integrates to 1 over [-r, r].
   virtual double profile(double x) const = 0;
+  // Whether h is the same everywhere on the support, so that Σ f·h / Σ h is a plain mean and
+  // an integrator may skip the weights.
+  virtual bool uniform() const { return false; }
 
  private:
   double radius_;
@@ -32,6 +35,7 @@ class BoxFilter final : public PixelFilter {
   explicit BoxFilter(double radius = 0.5) : PixelFilter(radius) {}
   std::string name() const override { return "box"; }
   double profile(double x) const override;
+  bool uniform() const override { return true; }
 };
 
 class TentFilter final : public PixelFilter {

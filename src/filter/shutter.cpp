@@ -54,13 +54,12 @@ Shutter::Shutter(double open, double close, ShutterShape shape, double ramp)
   }
 }
 
-double Shutter::warp(double tau) const {
+double Shutter::shaped_warp(double tau) const {
   if (shape_ == ShutterShape::Gaussian) {
     const double lo = normal_cdf(-gaussian_reach), hi = normal_cdf(gaussian_reach);
     const double z = normal_quantile(lo + tau * (hi - lo));
     return std::clamp(0.5 + z / (2 * gaussian_reach), 0.0, 1.0);
   }
-  if (ramp_ == 0) return tau;
   // Trapezoid of height h = 1/(1 − a): quadratic CDF on the ramps, linear between them.
   const double a = ramp_, h = 1 / (1 - a), edge = h * a / 2;
   if (tau < edge) return std::sqrt(2 * a * tau / h);

@@ -30,8 +30,9 @@ class Shutter {
   double close() const { return close_; }
   bool instantaneous() const { return close_ <= open_; }
 
-  // Where in [0, 1] of the open interval a pattern's t falls after importance mapping.
-  double warp(double tau) const;
+  // Where in [0, 1] of the open interval a pattern's t falls after importance mapping. Every
+  // sample asks, and the box shape (the default) needs no mapping: that case is inline.
+  double warp(double tau) const { return shape_ == ShutterShape::Box ? tau : shaped_warp(tau); }
   // The shape's density over [0, 1] of the open interval: integrates to 1.
   double density(double x) const;
 
@@ -51,6 +52,8 @@ class Shutter {
   }
 
  private:
+  double shaped_warp(double tau) const;
+
   double open_;
   double close_;
   ShutterShape shape_;

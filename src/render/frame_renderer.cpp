@@ -49,10 +49,15 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(d).count();
   };
 
+  const bool plain_mean = filter_.uniform();
+  const Color background = geometry_.scene().background;
+
   tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
     const auto tile_start = Clock::now();
     enable_flush_denormals();
-    std::vector<SamplePoint> points(packet_size * spp);
+    // Grows to the largest packet a thread has seen and stays: no allocation per tile.
+    thread_local std::vector<SamplePoint> points;
+    if (points.size() < packet_size * spp) points.resize(packet_size * spp);
     std::uint64_t tile_samples = 0, tile_short = 0;
     Clock::duration tile_pattern{};
     const int tx0 = (tile % tiles_x) * tile_size, ty0 = (tile / tiles_x) * tile_size;
@@ -73,27 +78,25 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
         tile_pattern += Clock::now() - pattern_start;
         for (std::size_t k = 0; k < spp; ++k) {
           // The lanes of one packet: this sample index in each pixel of the 4x4 block.
-          FilmSample samples[packet_size];
-          double dx[packet_size], dy[packet_size];
-          int lane_of[packet_size];
-          std::size_t count = 0;
+          alignas(64) int valid[packet_size];
+          alignas(64) RTCRayHit16 rays;
           for (int lane = 0; lane < packet_size; ++lane) {
-            if (k >= placed[lane]) continue;
+            valid[lane] = k < placed[lane] ? -1 : 0;
+            if (!valid[lane]) continue;
             const SamplePoint& p = points[lane * spp + k];
-            dx[count] = (p.x - 0.5) * support;
-            dy[count] = (p.y - 0.5) * support;
-            samples[count] = {.x = bx + lane % packet_side + 0.5 + dx[count],
-                              .y = by + lane / packet_side + 0.5 + dy[count],
-                              .u = p.t};
-            lane_of[count++] = lane;
+            tracer.prepare(rays.ray, lane,
+                           {.x = bx + lane % packet_side + 0.5 + (p.x - 0.5) * support,
+                            .y = by + lane / packet_side + 0.5 + (p.y - 0.5) * support,
+                            .u = p.t});
+            ++tile_samples;
           }
-          SampleValue values[packet_size];
-          tracer.trace({samples, count}, {values, count});
-          tile_samples += count;
-          for (std::size_t i = 0; i < count; ++i) {
-            const double w = filter_.weight(dx[i], dy[i]);
-            const Color& c = values[i].color;
-            const int lane = lane_of[i];
+          tracer.intersect(valid, rays);
+          for (int lane = 0; lane < packet_size; ++lane) {
+            if (!valid[lane]) continue;
+            const SamplePoint& p = points[lane * spp + k];
+            const double w =
+                plain_mean ? 1.0 : filter_.weight((p.x - 0.5) * support, (p.y - 0.5) * support);
+            const Color c = scene.color(rays, lane);
             sum[lane][0] += w * c.r;
             sum[lane][1] += w * c.g;
             sum[lane][2] += w * c.b;
@@ -109,7 +112,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
                                 static_cast<float>(sum[lane][1] * inv),
                                 static_cast<float>(sum[lane][2] * inv)};
           } else {
-            image.at(px, py) = geometry_.scene().background;
+            image.at(px, py) = background;
           }
         }
       }

@@ -122,37 +122,39 @@ void FrameScene::intersect(const int* valid, RTCRayHit16& rays) const {
   rtcIntersect16(valid, scene_, &context, &rays);
 }
 
+std::uint32_t FrameScene::checker_parity(const Part& checker, const RTCRayHit16& rays,
+                                         int lane) {
+  // Recompute the hit on the exact plane in double precision: the huge quad's float hit
+  // distance is too coarse for checks near the camera.
+  const double oy = rays.ray.org_y[lane], dy = rays.ray.dir_y[lane];
+  const double t = (checker.elevation - oy) / dy;
+  const double x = rays.ray.org_x[lane] + t * rays.ray.dir_x[lane];
+  const double z = rays.ray.org_z[lane] + t * rays.ray.dir_z[lane];
+  const auto cx = static_cast<long long>(std::floor(x / checker.check_size));
+  const auto cz = static_cast<long long>(std::floor(z / checker.check_size));
+  return static_cast<std::uint32_t>((cx + cz) & 1);
+}
+
 void FrameScene::shade(const RTCRayHit16& rays, int lane, SampleValue& value) const {
-  const unsigned geom = rays.hit.geomID[lane];
-  if (geom == RTC_INVALID_GEOMETRY_ID) {
+  const Part* part = part_hit(rays, lane);
+  if (!part) {
     value = {.color = background_};
     return;
   }
-  const unsigned inst = rays.hit.instID[0][lane];
-  const Part& part = parts_[part_of_geometry_[inst != RTC_INVALID_GEOMETRY_ID ? inst : geom]];
-  value.color = part.color;
-  value.object = part.object_id;
+  value.color = part->color;
+  value.object = part->object_id;
   value.signature = 0;
-  switch (part.kind) {
+  switch (part->kind) {
     case PartKind::Solid:
       break;
     case PartKind::Spokes:
     case PartKind::Pickets:
       value.signature = rays.hit.primID[lane] / 2;
       break;
-    case PartKind::Checker: {
-      // Recompute the hit on the exact plane in double precision: the huge quad's float hit
-      // distance is too coarse for checks near the camera.
-      const double oy = rays.ray.org_y[lane], dy = rays.ray.dir_y[lane];
-      const double t = (part.elevation - oy) / dy;
-      const double x = rays.ray.org_x[lane] + t * rays.ray.dir_x[lane];
-      const double z = rays.ray.org_z[lane] + t * rays.ray.dir_z[lane];
-      const auto cx = static_cast<long long>(std::floor(x / part.check_size));
-      const auto cz = static_cast<long long>(std::floor(z / part.check_size));
-      value.signature = static_cast<std::uint32_t>((cx + cz) & 1);
-      value.color = part.checker_colors[value.signature];
+    case PartKind::Checker:
+      value.signature = checker_parity(*part, rays, lane);
+      value.color = part->checker_colors[value.signature];
       break;
-    }
   }
   value.trace_hash = static_cast<std::uint32_t>(
       mix64((static_cast<std::uint64_t>(value.object) << 32) | value.signature));

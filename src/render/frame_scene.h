@@ -26,11 +26,28 @@ class FrameScene {
   // 24-byte struct is stored field by field and reloaded whole, a store-forwarding stall that
   // cost the pattern integrator 15% of its speed.
   void shade(const RTCRayHit16& rays, int lane, SampleValue& value) const;
+  // Only the colour of lane `lane`: all the pattern integrator needs, inline because it is
+  // asked once per sample.
+  Color color(const RTCRayHit16& rays, int lane) const {
+    const Part* part = part_hit(rays, lane);
+    if (!part) return background_;
+    return part->kind == PartKind::Checker ? part->checker_colors[checker_parity(*part, rays, lane)]
+                                           : part->color;
+  }
 
   // Motion steps Embree interpolates for wheel `index` in this frame.
   int wheel_time_steps(std::size_t index) const { return wheel_steps_[index]; }
 
  private:
+  // The part lane `lane` hit, or null for the background.
+  const Part* part_hit(const RTCRayHit16& rays, int lane) const {
+    const unsigned geom = rays.hit.geomID[lane];
+    if (geom == RTC_INVALID_GEOMETRY_ID) return nullptr;
+    const unsigned inst = rays.hit.instID[0][lane];
+    return &parts_[part_of_geometry_[inst != RTC_INVALID_GEOMETRY_ID ? inst : geom]];
+  }
+  // Which colour of a checker plane lane `lane` hit: 0 or 1.
+  static std::uint32_t checker_parity(const Part& checker, const RTCRayHit16& rays, int lane);
   void add_wheel(std::size_t index, double open, double close);
   void add_fence(std::size_t index, double open, double close);
   unsigned attach(RTCGeometry geometry, std::size_t part);

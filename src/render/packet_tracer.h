@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <span>
 
 #include "filter/shutter.h"
@@ -12,8 +13,9 @@ namespace shutter {
 // One space-time sample on the film: a position in pixels (y down) and where in the shutter
 // it looks, u in [0, 1) before the shutter's shape is applied.
 struct FilmSample {
-  double x = 0, y = 0;
-  double u = 0;
+  // No default member values: an array of them per packet would be zeroed for every sample.
+  double x, y;
+  double u;
 };
 
 // Traces film samples through one frame's scene, up to 16 at a time as one Embree packet
@@ -31,8 +33,29 @@ class PacketTracer {
   void trace(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
 
   // Writes the ray of film sample s into lane `lane` of a packet: what trace() sends, and
-  // what the bare benchmark loop prepares in advance.
-  void prepare(RTCRay16& rays, int lane, const FilmSample& s) const;
+  // what the bare benchmark loop prepares in advance. Inline: it runs once per sample.
+  void prepare(RTCRay16& rays, int lane, const FilmSample& s) const {
+    // Where in the open interval this sample looks, after the shutter's shape: both the
+    // camera (absolute time) and Embree's motion blur (time in [0, 1]) use it.
+    const double warped = shutter_.instantaneous() ? 0.0 : shutter_.warp(s.u);
+    const Ray ray = camera_.ray(s.x, s.y, open_ + warped * (close_ - open_));
+    rays.org_x[lane] = static_cast<float>(ray.origin.x);
+    rays.org_y[lane] = static_cast<float>(ray.origin.y);
+    rays.org_z[lane] = static_cast<float>(ray.origin.z);
+    rays.dir_x[lane] = static_cast<float>(ray.direction.x);
+    rays.dir_y[lane] = static_cast<float>(ray.direction.y);
+    rays.dir_z[lane] = static_cast<float>(ray.direction.z);
+    rays.tnear[lane] = 0.0f;
+    rays.tfar[lane] = std::numeric_limits<float>::infinity();
+    rays.time[lane] = static_cast<float>(warped);
+    rays.mask[lane] = ~0u;
+    rays.flags[lane] = 0;
+    rays.id[lane] = static_cast<unsigned>(lane);
+  }
+
+  // Intersects a packet whose `valid` lanes (-1; the others 0) were prepared: for callers
+  // that read the hits themselves, as the pattern integrator reads only colours.
+  void intersect(const int* valid, RTCRayHit16& rays) const;
 
   // Any number of samples, in consecutive packets: callers order them so that neighbours in
   // the list are neighbours on the film.

@@ -13,36 +13,34 @@ constexpr double orthographic_distance = 1e4;
 Camera::Camera(const CameraDesc& desc, int width, int height)
     : desc_(desc),
       orthographic_(std::holds_alternative<OrthographicProjection>(desc.projection)),
-      inv_width_(1.0 / width),
-      inv_height_(1.0 / height),
-      aspect_(static_cast<double>(width) / height),
       half_width_px_(0.5 * width),
       half_height_px_(0.5 * height) {
+  // The film spans s = -1 (left, bottom) to +1 (right, top): sx = 2x/width - 1 and
+  // sy = 1 - 2y/height.
+  const double aspect = static_cast<double>(width) / height;
+  const double ds_dx = 2.0 / width, ds_dy = -2.0 / height;
   if (const auto* p = std::get_if<PinholeProjection>(&desc.projection)) {
     const double half_height = std::tan(0.5 * p->fov_degrees * std::numbers::pi / 180.0);
     forward_ = normalize(p->look_at - p->position);
-    right_ = normalize(cross(forward_, p->up)) * (half_height * aspect_);
+    right_ = normalize(cross(forward_, p->up)) * (half_height * aspect);
     up_ = normalize(cross(right_, forward_)) * half_height;
     inverse_right_squared_ = 1.0 / dot(right_, right_);
     inverse_up_squared_ = 1.0 / dot(up_, up_);
+    // direction = forward + right·sx + up·sy
+    origin_at_corner_ = p->position;
+    direction_at_corner_ = forward_ - right_ + up_;
+    direction_per_x_ = right_ * ds_dx;
+    direction_per_y_ = up_ * ds_dy;
   } else {
-    pixels_per_unit_ = height / std::get<OrthographicProjection>(desc.projection).height;
-  }
-}
-
-Ray Camera::ray(double film_x, double film_y, double time) const {
-  const double sx = 2.0 * film_x * inv_width_ - 1.0;   // -1 left, +1 right
-  const double sy = 1.0 - 2.0 * film_y * inv_height_;  // -1 bottom, +1 top
-  const Vec3 shift = desc_.velocity * time;
-  if (orthographic_) {
-    const auto& o = std::get<OrthographicProjection>(desc_.projection);
+    const auto& o = std::get<OrthographicProjection>(desc.projection);
+    pixels_per_unit_ = height / o.height;
+    // origin = (center_x + sx·half·aspect, center_y + sy·half, distance), looking down -z
     const double half = 0.5 * o.height;
-    return {Vec3{o.center_x + sx * half * aspect_, o.center_y + sy * half, orthographic_distance} +
-                shift,
-            Vec3{0, 0, -1}};
+    origin_at_corner_ = {o.center_x - half * aspect, o.center_y + half, orthographic_distance};
+    origin_per_x_ = {half * aspect * ds_dx, 0, 0};
+    origin_per_y_ = {0, half * ds_dy, 0};
+    direction_at_corner_ = {0, 0, -1};
   }
-  const auto& p = std::get<PinholeProjection>(desc_.projection);
-  return {p.position + shift, forward_ + right_ * sx + up_ * sy};
 }
 
 double Camera::pixels_per_unit() const { return pixels_per_unit_; }

@@ -19,7 +19,14 @@ struct Ray {
 class Camera {
  public:
   Camera(const CameraDesc& desc, int width, int height);
-  Ray ray(double film_x, double film_y, double time) const;
+  // Both projections are affine in the film position (the orthographic origin moves, the
+  // pinhole direction turns) and the origin moves with the camera: one branch-free formula,
+  // inline, because every sample of every integrator calls it.
+  Ray ray(double film_x, double film_y, double time) const {
+    return {origin_at_corner_ + origin_per_x_ * film_x + origin_per_y_ * film_y +
+                desc_.velocity * time,
+            direction_at_corner_ + direction_per_x_ * film_x + direction_per_y_ * film_y};
+  }
 
   bool orthographic() const { return orthographic_; }
   // Orthographic cameras: pixels per world unit.
@@ -51,8 +58,10 @@ class Camera {
  private:
   CameraDesc desc_;
   bool orthographic_;
-  double inv_width_, inv_height_, aspect_;
   Vec3 right_, up_, forward_;  // pinhole basis, scaled to the film at unit distance
+  // ray() at film position (0, 0), time 0, and its change per pixel along x and y.
+  Vec3 origin_at_corner_, origin_per_x_, origin_per_y_;
+  Vec3 direction_at_corner_, direction_per_x_, direction_per_y_;
   // For project(), which the exact integrator calls in its inner loop: half the film in
   // pixels, the orthographic pixels per world unit, and the pinhole basis' inverse squares.
   double half_width_px_, half_height_px_, pixels_per_unit_ = 0;
