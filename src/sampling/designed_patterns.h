@@ -19,7 +19,7 @@ class PoissonDiskPattern final : public BasicPattern {
 
  private:
   Randomization randomization_;
-  PrecomputedSets sets_;
+  PrecomputedSets<SamplePoint> sets_;
 };
 
 // Mitchell's best candidate with quality factor q: progressive, so a pixel may take any prefix.
@@ -30,7 +30,7 @@ class BestCandidatePattern final : public BasicPattern {
 
  private:
   Randomization randomization_;
-  PrecomputedSets sets_;
+  PrecomputedSets<SamplePoint> sets_;
 };
 
 }  // namespace shutter

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "core/hash.h"
+#include "core/split_mix64.h"
 #include "sampling/radical_inverse.h"
 
 namespace shutter {
@@ -30,10 +31,9 @@ constexpr SobolMatrix dimension1 = sobol_matrix(1, 0, {1, 0});  // x + 1
 constexpr SobolMatrix dimension2 = sobol_matrix(2, 1, {1, 3});  // x² + x + 1
 
 // Burley's hash-based Owen scrambling: a Laine–Karras permutation of the bit-reversed value
-// (so each bit is flipped depending only on the bits above it), reversed back. Takes the
-// reversed value, which the raw set stores, to save a reversal per coordinate.
-constexpr std::uint32_t owen_scramble_reversed(std::uint32_t x, std::uint32_t seed) {
-  x += seed;
+// (so each bit is flipped depending only on the bits above it), reversed back.
+constexpr std::uint32_t owen_scramble(std::uint32_t bits, std::uint32_t seed) {
+  std::uint32_t x = reverse_bits(bits) + seed;
   x ^= x * 0x6c50b47cu;
   x ^= x * 0xb82f1e52u;
   x ^= x * 0xc7afe638u;
@@ -44,15 +44,6 @@ constexpr std::uint32_t owen_scramble_reversed(std::uint32_t x, std::uint32_t se
 // A coordinate made of 32 fraction bits is exact in a double, and so is the way back.
 std::uint32_t bits_of(double v) {
   return static_cast<std::uint32_t>(v * 0x1.0p32);
-}
-
-// The raw set with every coordinate's 32 bits reversed, for Owen scrambling.
-PrecomputedSets::Set reversed(const PrecomputedSets::Set& raw) {
-  PrecomputedSets::Set out(raw.size());
-  auto flip = [](double v) { return unit_from_bits(reverse_bits(bits_of(v))); };
-  for (std::size_t i = 0; i < raw.size(); ++i)
-    out[i] = {flip(raw[i].x), flip(raw[i].y), flip(raw[i].t)};
-  return out;
 }
 
 std::unique_ptr<Pattern> make(std::string name, int dims, PatternTraits traits,
@@ -82,14 +73,24 @@ ConstructedPattern::ConstructedPattern(std::string name, int dims, PatternTraits
       randomization_(randomization),
       raw_(1,
            [construction](std::size_t n, std::uint64_t) {
-             PrecomputedSets::Set set(n);
+             PrecomputedSets<SamplePoint>::Set set(n);
              construction(set);
              return set;
            }),
-      reversed_(1, [construction](std::size_t n, std::uint64_t) {
-        PrecomputedSets::Set set(n);
-        construction(set);
-        return reversed(set);
+      scrambled_(16, [construction, dims](std::size_t n, std::uint64_t seed) {
+        PrecomputedSets<SamplePoint>::Set raw(n);
+        construction(raw);
+        std::uint32_t seeds[3];
+        for (int d = 0; d < 3; ++d) {
+          seeds[d] = static_cast<std::uint32_t>(hash_combine(seed, d + 1));
+        }
+        PrecomputedSets<PointBits>::Set set(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          set[i] = {owen_scramble(bits_of(raw[i].x), seeds[0]),
+                    owen_scramble(bits_of(raw[i].y), seeds[1]),
+                    dims == 3 ? owen_scramble(bits_of(raw[i].t), seeds[2]) : 0u};
+        }
+        return set;
       }) {}
 
 std::size_t ConstructedPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
@@ -97,16 +98,15 @@ std::size_t ConstructedPattern::generate(std::uint64_t key, std::span<SamplePoin
   if (scrambling_ == Scrambling::ToroidalShift || !randomized) {
     return place_precomputed(raw_.get(out.size()), key, dims_, randomized, out);
   }
-  const auto& raw = reversed_.get(out.size()).front();
-  std::uint32_t seeds[3];
-  for (int d = 0; d < 3; ++d) seeds[d] = static_cast<std::uint32_t>(hash_combine(key, d + 1));
-  auto scramble = [](double v, std::uint32_t seed) {
-    return unit_from_bits(owen_scramble_reversed(bits_of(v), seed));
-  };
+  const auto& pool = scrambled_.get(out.size());
+  const auto& set = pool[mix64(key) % pool.size()];
+  SplitMix64 rng(key, 0xd16);
+  const std::uint64_t shift = rng.next_u64();
+  const auto sx = static_cast<std::uint32_t>(shift), sy = static_cast<std::uint32_t>(shift >> 32);
+  const std::uint32_t st = dims_ == 3 ? static_cast<std::uint32_t>(rng.next_u64()) : 0u;
   for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].x = scramble(raw[i].x, seeds[0]);
-    out[i].y = scramble(raw[i].y, seeds[1]);
-    out[i].t = dims_ == 3 ? scramble(raw[i].t, seeds[2]) : 0.0;
+    out[i] = {unit_from_bits(set[i].x ^ sx), unit_from_bits(set[i].y ^ sy),
+              unit_from_bits(set[i].t ^ st)};
   }
   return out.size();
 }

@@ -5,13 +5,21 @@
 namespace shutter {
 
 std::size_t NRooksPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
-  Pcg32 rng(key);
-  thread_local std::vector<std::uint32_t> scratch;  // no allocation per pixel
+  const std::size_t n = out.size();
+  SplitMix64 rng(key);
+  thread_local std::vector<std::uint64_t> draws;  // no allocation per pixel
+  thread_local std::vector<std::uint32_t> scratch;
+  draws.resize(dims_ == 3 ? 2 * n : n);
+  rng.fill(draws);
+  const std::span<const std::uint64_t> first(draws.data(), n);
   const std::size_t stride = sizeof(SamplePoint) / sizeof(double);
-  shuffled_strata(rng, scratch, out.size(), &out.data()->x, stride);
-  shuffled_strata(rng, scratch, out.size(), &out.data()->y, stride);
+  // Slab i of x holds point i: relabelling the points by their x slab leaves the set the same,
+  // so only y and t need a permutation. x's place in its slab is the first draws' spare field.
+  const double inverse = 1.0 / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) out[i].x = (i + unit_of(field(first[i], 2))) * inverse;
+  shuffled_strata(first, rng, scratch, &out.data()->y, stride);
   if (dims_ == 3) {
-    shuffled_strata(rng, scratch, out.size(), &out.data()->t, stride);
+    shuffled_strata({draws.data() + n, n}, rng, scratch, &out.data()->t, stride);
   } else {
     for (SamplePoint& p : out) p.t = 0;
   }

@@ -3,14 +3,14 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/pcg32.h"
+#include "core/split_mix64.h"
 #include "sampling/toroidal_grid.h"
 
 namespace shutter {
 
 namespace {
 
-SamplePoint uniform_point(Pcg32& rng, int dims) {
+SamplePoint uniform_point(SplitMix64& rng, int dims) {
   SamplePoint p{rng.next_double(), rng.next_double(), 0};
   if (dims == 3) p.t = rng.next_double();
   return p;
@@ -29,7 +29,7 @@ DartThrowingResult poisson_disk_dart_throwing(int dims, std::size_t n, double re
                                               std::size_t max_attempts) {
   const double d = relative_radius * 2.0 * max_packing_radius(dims, n, time_scale);
   ToroidalGrid grid(dims, n, time_scale);
-  Pcg32 rng(seed, 0xd1ce);
+  SplitMix64 rng(seed, 0xd1ce);
   DartThrowingResult result;
   while (grid.size() < n && result.attempts < max_attempts) {
     ++result.attempts;
@@ -43,7 +43,7 @@ DartThrowingResult poisson_disk_dart_throwing(int dims, std::size_t n, double re
 std::vector<SamplePoint> best_candidate_sequence(int dims, std::size_t n, int quality,
                                                  std::uint64_t seed) {
   ToroidalGrid grid(dims, n);
-  Pcg32 rng(seed, 0xbe57);
+  SplitMix64 rng(seed, 0xbe57);
   if (n > 0) grid.insert(uniform_point(rng, dims));
   while (grid.size() < n) {
     const std::size_t candidates = grid.size() * static_cast<std::size_t>(quality);

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "core/hash.h"
 #include "sampling/sample_point.h"
 
 namespace shutter {
@@ -17,17 +18,32 @@ namespace shutter {
 // by every pixel and thread, for the object's lifetime. Building blocks the other callers of
 // the same pool until done (once per size per run). Every pixel asks, so asking again for the
 // size asked last writes nothing shared: no lock, no reference count, no cache line bouncing
-// between the cores.
+// between the cores. Point is SamplePoint, or whatever form a pattern randomises fastest.
+template <class Point>
 class PrecomputedSets {
  public:
-  using Set = std::vector<SamplePoint>;
+  using Set = std::vector<Point>;
   using Pool = std::vector<Set>;
   using Builder = std::function<Set(std::size_t n, std::uint64_t seed)>;
 
   PrecomputedSets(std::size_t pool_size, Builder builder)
       : pool_size_(pool_size), builder_(std::move(builder)) {}
 
-  const Pool& get(std::size_t n) const;
+  const Pool& get(std::size_t n) const {
+    if (const Entry* last = last_.load(std::memory_order_acquire); last && last->n == n) {
+      return last->pool;
+    }
+    std::lock_guard lock(mutex_);
+    auto [it, inserted] = pools_.try_emplace(n, Entry{n, {}});
+    if (inserted) {
+      // Seeds do not depend on n, so a progressive design of n points is a prefix of one of 2n.
+      for (std::size_t i = 0; i < pool_size_; ++i) {
+        it->second.pool.push_back(builder_(n, mix64(i + 1)));
+      }
+    }
+    last_.store(&it->second, std::memory_order_release);
+    return it->second.pool;
+  }
 
  private:
   struct Entry {
@@ -44,7 +60,7 @@ class PrecomputedSets {
 // Copies set number (key mod pool size) of the pool into out, toroidally shifted by a vector
 // drawn from key: how precomputed sets are reused per pixel (the lecture's "random
 // translation"). Returns how many points the set has (it may be shorter than out).
-std::size_t place_precomputed(const PrecomputedSets::Pool& pool, std::uint64_t key, int dims,
-                              bool shift, std::span<SamplePoint> out);
+std::size_t place_precomputed(const PrecomputedSets<SamplePoint>::Pool& pool, std::uint64_t key,
+                              int dims, bool shift, std::span<SamplePoint> out);
 
 }  // namespace shutter

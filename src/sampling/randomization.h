@@ -13,8 +13,10 @@ enum class Randomization {
   ToroidalShift,  // Cranley–Patterson: add one random vector per pixel, modulo 1
 };
 
-// Adds a random vector derived from key to every point, wrapping around the unit torus. It
-// keeps a set's spacing and its spectrum but not its alignment to elementary intervals.
-void toroidal_shift(std::uint64_t key, int dims, std::span<SamplePoint> points);
+// Writes every point of `in` plus a random vector derived from key, wrapped around the unit
+// torus, to `out` (at least as long as `in`, and not overlapping it). It keeps a set's spacing and
+// its spectrum but not its alignment to elementary intervals.
+void toroidal_shift(std::uint64_t key, int dims, std::span<const SamplePoint> in,
+                    std::span<SamplePoint> out);
 
 }  // namespace shutter
