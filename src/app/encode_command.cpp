@@ -2,6 +2,7 @@
 
 #include "anim/frame_range.h"
 #include "app/commands.h"
+#include "app/video_options.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/make_sink.h"
@@ -14,7 +15,7 @@ struct EncodeOptions {
   std::string input;
   std::string output;
   double fps = 0;
-  int crf = 18;
+  VideoOptions video;
   std::string frames;
 };
 
@@ -33,7 +34,8 @@ void run_encode(const EncodeOptions& o) {
   auto sink = make_sink(o.output, {.width = first->width(),
                                    .height = first->height(),
                                    .fps = fps,
-                                   .crf = o.crf});
+                                   .crf = o.video.crf,
+                                  .preset = o.video.preset});
   std::int64_t frame = 0;
   for (std::optional<Image> image = std::move(first); image; image = source->next()) {
     sink->write(frame++, *image);
@@ -51,7 +53,7 @@ void add_encode_command(CLI::App& app, CommandAction& action) {
       ->required();
   cmd->add_option("--fps", o->fps, "Frames per second (default: the input's, else 24)")
       ->check(CLI::Range(0.001, 1000.0));
-  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));
+  add_video_options(*cmd, o->video);
   cmd->add_option("--frames", o->frames,
                   "Sequences: the frames A-B that must all be there (shards rendered apart)");
   cmd->callback([&action, o] { action = [o] { run_encode(*o); }; });

@@ -7,6 +7,7 @@
 #include "analysis/temporal_alias.h"
 #include "analysis/wheel_analyser.h"
 #include "app/commands.h"
+#include "app/video_options.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/make_sink.h"
@@ -24,7 +25,7 @@ struct MontageOptions {
   int columns = 0;
   std::string output;
   double fps = 0;
-  int crf = 18;
+  VideoOptions video;
 };
 
 constexpr Color label_color{1.0f, 0.85f, 0.3f};
@@ -115,7 +116,8 @@ void run_montage(const MontageOptions& o) {
       sink = make_sink(o.output, {.width = composed.width(),
                                   .height = composed.height(),
                                   .fps = fps,
-                                  .crf = o.crf});
+                                  .crf = o.video.crf,
+                                  .preset = o.video.preset});
     }
     sink->write(frame, composed);
   }
@@ -138,7 +140,7 @@ void add_montage_command(CLI::App& app, CommandAction& action) {
                   "A wheel scene: write its true speed and the speed each panel appears to turn at");
   cmd->add_option("--fps", o->fps, "Frames per second (default: the first input's)")
       ->check(CLI::Range(0.001, 1000.0));
-  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));
+  add_video_options(*cmd, o->video);
   cmd->callback([&action, o] { action = [o] { run_montage(*o); }; });
 }
 

@@ -10,8 +10,9 @@
 #include "app/commands.h"
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
-#include "core/error.h"
 #include "app/stop_signals.h"
+#include "app/video_options.h"
+#include "core/error.h"
 #include "io/frame_pattern.h"
 #include "io/make_sink.h"
 #include "io/whole_file.h"
@@ -48,7 +49,7 @@ struct RenderOptions {
   int threads = 0;
   bool quiet = false;
   std::string stats;
-  int crf = 18;
+  VideoOptions video;
   bool resume = false;
   AdaptiveOptions adaptive;
 };
@@ -155,7 +156,8 @@ void run_render(const RenderOptions& o) {
   auto sink = make_sink(o.output, {.width = settings.width,
                                    .height = settings.height,
                                    .fps = scene.animation.fps,
-                                   .crf = o.crf});
+                                   .crf = o.video.crf,
+                                  .preset = o.video.preset});
 
   nlohmann::json frame_stats = nlohmann::json::array();
   ProgressLine progress(o.quiet, static_cast<std::int64_t>(frames.size()));
@@ -262,7 +264,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_flag("--resume", o->resume,
                 "Image sequences: skip the frames already complete, render the rest");
   cmd->add_option("--stats", o->stats, "Write per-frame statistics as JSON");
-  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (best) to 51")->check(CLI::Range(0, 51));
+  add_video_options(*cmd, o->video);
   cmd->callback([&action, o] { action = [o] { run_render(*o); }; });
 }
 

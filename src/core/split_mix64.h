@@ -16,8 +16,11 @@ class SplitMix64 {
  public:
   static constexpr std::uint64_t gamma = 0x9e3779b97f4a7c15ULL;
 
+  // The key is already well mixed (pixel_key), and streams are constants: offsetting the state
+  // by a mixed constant costs a pixel no latency, and two sequences coincide only if their
+  // states differ by a multiple of γ smaller than their length, a chance of about 2^-57.
   explicit constexpr SplitMix64(std::uint64_t key, std::uint64_t stream = 0)
-      : state_(hash_combine(key, stream)) {}
+      : state_(key + mix64(stream)) {}
 
   constexpr std::uint64_t next_u64() {
     state_ += gamma;

@@ -85,7 +85,9 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
     s.encoder->color_trc = AVCOL_TRC_IEC61966_2_1;
     s.encoder->gop_size = 48;
     av_opt_set(s.encoder->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
-    av_opt_set(s.encoder->priv_data, "preset", "medium", 0);
+    if (av_opt_set(s.encoder->priv_data, "preset", settings.preset.c_str(), 0) < 0) {
+      throw InputError(path + ": the H.264 encoder has no preset \"" + settings.preset + "\"");
+    }
   } else {
     s.encoder->pix_fmt = AV_PIX_FMT_BGR0;  // FFV1's 8-bit RGB: coded losslessly with its RCT
     s.encoder->level = 3;

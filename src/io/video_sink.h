@@ -17,6 +17,7 @@ struct VideoSettings {
   int height = 0;
   double fps = 24;
   int crf = 18;  // H.264 constant rate factor: 0 best, 51 worst
+  std::string preset = "veryfast";  // x264's preset
 };
 
 // Encodes frames with libavcodec and muxes them with libavformat under a temporary name; the
