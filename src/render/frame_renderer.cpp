@@ -68,11 +68,17 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
         double sum[packet_size][3] = {};
         double weight[packet_size] = {};
         const auto pattern_start = Clock::now();
+        // The keys first, in a loop of their own: each is a chain of multiplications, and
+        // apart from the pattern calls the sixteen chains run side by side.
+        std::uint64_t keys[packet_size];
+        for (int lane = 0; lane < packet_size; ++lane) {
+          keys[lane] = pixel_key(settings_.seed, frame, bx + lane % packet_side,
+                                 by + lane / packet_side);
+        }
         for (int lane = 0; lane < packet_size; ++lane) {
           const int px = bx + lane % packet_side, py = by + lane / packet_side;
           if (px >= width || py >= height) continue;
-          placed[lane] = pattern_.generate(pixel_key(settings_.seed, frame, px, py),
-                                           {points.data() + lane * spp, spp});
+          placed[lane] = pattern_.generate(keys[lane], {points.data() + lane * spp, spp});
           tile_short += placed[lane] < spp;
         }
         tile_pattern += Clock::now() - pattern_start;
