@@ -58,6 +58,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
     // Grows to the largest packet a thread has seen and stays: no allocation per tile.
     thread_local std::vector<SamplePoint> points;
     if (points.size() < packet_size * spp) points.resize(packet_size * spp);
+    SamplePoint* const lane_points = points.data();  // not a thread-local lookup per sample
     std::uint64_t tile_samples = 0, tile_short = 0;
     Clock::duration tile_pattern{};
     const int tx0 = (tile % tiles_x) * tile_size, ty0 = (tile / tiles_x) * tile_size;
@@ -78,7 +79,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
         for (int lane = 0; lane < packet_size; ++lane) {
           const int px = bx + lane % packet_side, py = by + lane / packet_side;
           if (px >= width || py >= height) continue;
-          placed[lane] = pattern_.generate(keys[lane], {points.data() + lane * spp, spp});
+          placed[lane] = pattern_.generate(keys[lane], {lane_points + lane * spp, spp});
           tile_short += placed[lane] < spp;
         }
         tile_pattern += Clock::now() - pattern_start;
@@ -88,18 +89,23 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
           alignas(64) RTCRayHit16 rays;
           for (int lane = 0; lane < packet_size; ++lane) {
             valid[lane] = k < placed[lane] ? -1 : 0;
-            if (!valid[lane]) continue;
-            const SamplePoint& p = points[lane * spp + k];
-            tracer.prepare(rays.ray, lane,
-                           {.x = bx + lane % packet_side + 0.5 + (p.x - 0.5) * support,
-                            .y = by + lane / packet_side + 0.5 + (p.y - 0.5) * support,
-                            .u = p.t});
-            ++tile_samples;
+            tile_samples += k < placed[lane];
           }
+          // Every lane, without a branch, so that the ray arithmetic vectorises: Embree
+          // ignores the rays of invalid lanes (off the image, or short of points), which are
+          // made from stale points.
+          FilmSample samples[packet_size];
+          for (int lane = 0; lane < packet_size; ++lane) {
+            const SamplePoint& p = lane_points[lane * spp + k];
+            samples[lane] = {.x = bx + lane % packet_side + 0.5 + (p.x - 0.5) * support,
+                             .y = by + lane / packet_side + 0.5 + (p.y - 0.5) * support,
+                             .u = p.t};
+          }
+          tracer.prepare_packet(samples, rays.ray);
           tracer.intersect(valid, rays);
           for (int lane = 0; lane < packet_size; ++lane) {
             if (!valid[lane]) continue;
-            const SamplePoint& p = points[lane * spp + k];
+            const SamplePoint& p = lane_points[lane * spp + k];
             const double w =
                 plain_mean ? 1.0 : filter_.weight((p.x - 0.5) * support, (p.y - 0.5) * support);
             const Color c = scene.color(rays, lane);

@@ -35,10 +35,34 @@ class PacketTracer {
   // Writes the ray of film sample s into lane `lane` of a packet: what trace() sends, and
   // what the bare benchmark loop prepares in advance. Inline: it runs once per sample.
   void prepare(RTCRay16& rays, int lane, const FilmSample& s) const {
-    // Where in the open interval this sample looks, after the shutter's shape: both the
-    // camera (absolute time) and Embree's motion blur (time in [0, 1]) use it.
-    const double warped = shutter_.instantaneous() ? 0.0 : shutter_.warp(s.u);
-    const Ray ray = camera_.ray(s.x, s.y, open_ + warped * (close_ - open_));
+    write_ray(rays, lane, s.x, s.y, warp(s.u));
+  }
+
+  // All sixteen lanes at once, in two loops: the shutter's warp (a call for shaped shutters),
+  // then the camera's arithmetic, which without a branch vectorises.
+  void prepare_packet(const FilmSample (&samples)[packet_size], RTCRay16& rays) const {
+    double warped[packet_size];
+    for (std::size_t lane = 0; lane < packet_size; ++lane) warped[lane] = warp(samples[lane].u);
+    for (std::size_t lane = 0; lane < packet_size; ++lane) {
+      write_ray(rays, static_cast<int>(lane), samples[lane].x, samples[lane].y, warped[lane]);
+    }
+  }
+
+  // Intersects a packet whose `valid` lanes (-1; the others 0) were prepared: for callers
+  // that read the hits themselves, as the pattern integrator reads only colours.
+  void intersect(const int* valid, RTCRayHit16& rays) const;
+
+  // Any number of samples, in consecutive packets: callers order them so that neighbours in
+  // the list are neighbours on the film.
+  void trace_all(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
+
+ private:
+  // Where in the open interval a sample looks, after the shutter's shape: both the camera
+  // (absolute time) and Embree's motion blur (time in [0, 1]) use it.
+  double warp(double u) const { return shutter_.instantaneous() ? 0.0 : shutter_.warp(u); }
+
+  void write_ray(RTCRay16& rays, int lane, double x, double y, double warped) const {
+    const Ray ray = camera_.ray(x, y, open_ + warped * (close_ - open_));
     rays.org_x[lane] = static_cast<float>(ray.origin.x);
     rays.org_y[lane] = static_cast<float>(ray.origin.y);
     rays.org_z[lane] = static_cast<float>(ray.origin.z);
@@ -53,15 +77,6 @@ class PacketTracer {
     rays.id[lane] = static_cast<unsigned>(lane);
   }
 
-  // Intersects a packet whose `valid` lanes (-1; the others 0) were prepared: for callers
-  // that read the hits themselves, as the pattern integrator reads only colours.
-  void intersect(const int* valid, RTCRayHit16& rays) const;
-
-  // Any number of samples, in consecutive packets: callers order them so that neighbours in
-  // the list are neighbours on the film.
-  void trace_all(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
-
- private:
   const FrameScene& scene_;
   const Camera& camera_;
   const Shutter& shutter_;
