@@ -18,7 +18,13 @@ void PacketTracer::trace(std::span<const FilmSample> samples,
   alignas(64) RTCRayHit16 rays;
   for (std::size_t lane = 0; lane < packet_size; ++lane) {
     valid[lane] = lane < samples.size() ? -1 : 0;
-    if (valid[lane]) prepare(rays.ray, static_cast<int>(lane), samples[lane]);
+  }
+  if (samples.size() == packet_size) {
+    prepare_packet(samples.first<packet_size>(), rays.ray);
+  } else {
+    for (std::size_t lane = 0; lane < samples.size(); ++lane) {
+      prepare(rays.ray, static_cast<int>(lane), samples[lane]);
+    }
   }
   intersect(valid, rays);
   for (std::size_t lane = 0; lane < samples.size(); ++lane) {

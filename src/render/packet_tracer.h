@@ -40,7 +40,7 @@ class PacketTracer {
 
   // All sixteen lanes at once, in two loops: the shutter's warp (a call for shaped shutters),
   // then the camera's arithmetic, which without a branch vectorises.
-  void prepare_packet(const FilmSample (&samples)[packet_size], RTCRay16& rays) const {
+  void prepare_packet(std::span<const FilmSample, packet_size> samples, RTCRay16& rays) const {
     double warped[packet_size];
     for (std::size_t lane = 0; lane < packet_size; ++lane) warped[lane] = warp(samples[lane].u);
     for (std::size_t lane = 0; lane < packet_size; ++lane) {

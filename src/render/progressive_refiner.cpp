@@ -76,21 +76,30 @@ Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
   // per 4 KiB, a good part of a frame at low sample counts.
   const std::lock_guard lock(frame_state_mutex_);
   std::vector<PixelState>& pixels = frame_state_;
-  pixels.assign(static_cast<std::size_t>(width) * height, PixelState{});
+  pixels.resize(static_cast<std::size_t>(width) * height);  // reset tile by tile, below
   auto state = [&](int x, int y) -> PixelState& {
     return pixels[static_cast<std::size_t>(y) * width + x];
   };
 
   struct Request {
     PixelState* pixel;
-    double dx, dy;
+    double weight;  // the filter's, at the sample's offset
+  };
+  struct Growth {
+    int x, y;
+    std::size_t want;  // points the pixel has after this round
   };
   struct TileBuffers {
     std::vector<SamplePoint> points;  // tile_size² sets of `most` points
+    std::vector<Growth> growing;
     std::vector<FilmSample> film;
     std::vector<Request> requests;
     std::vector<SampleValue> values;
   };
+  auto points_of = [&](TileBuffers& b, int tx, int ty) {
+    return &b.points[(static_cast<std::size_t>(ty) * tile_size + tx) * most];
+  };
+  const bool plain_mean = filter_.uniform();
   tbb::enumerable_thread_specific<TileBuffers> buffers;
   std::atomic<std::uint64_t> traced{0};
   std::atomic<std::int64_t> tile_nanoseconds{0}, pattern_nanoseconds{0};
@@ -114,36 +123,42 @@ Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
   auto round = [&](int x0, int y0, int x1, int y1, TileBuffers& b, auto&& wants) {
     b.film.clear();
     b.requests.clear();
+    b.growing.clear();
+    // Points first, timed as a whole: a clock reading and a shared counter per pixel cost
+    // more than many patterns' points.
+    const auto pattern_start = Clock::now();
     for (int y = y0; y < y1; ++y) {
       for (int x = x0; x < x1; ++x) {
-        PixelState& s = state(x, y);
-        const auto have = static_cast<std::size_t>(s.count);
+        const auto have = static_cast<std::size_t>(state(x, y).count);
         const std::size_t want = wants(x, y, have);
         if (want <= have) continue;
-        SamplePoint* points = &b.points[((y - y0) * tile_size + (x - x0)) * most];
         if (have == 0 || have == initial) {
           // A pixel's set is generated once per phase: progressive, so its first `initial`
           // points are the prefix of its `most`.
-          const auto pattern_start = Clock::now();
           pattern_.generate(pixel_key(settings_.seed, frame, x, y),
-                            {points, have == 0 ? initial : most});
-          pattern_nanoseconds.fetch_add(nanoseconds(Clock::now() - pattern_start),
-                                        std::memory_order_relaxed);
+                            {points_of(b, x - x0, y - y0), have == 0 ? initial : most});
         }
-        for (std::size_t k = have; k < want; ++k) {
-          const SamplePoint& p = points[k];
-          const double dx = (p.x - 0.5) * support, dy = (p.y - 0.5) * support;
-          b.film.push_back({.x = x + 0.5 + dx, .y = y + 0.5 + dy, .u = p.t});
-          b.requests.push_back({&s, dx, dy});
-        }
-        s.count = static_cast<int>(want);
+        b.growing.push_back({x, y, want});
       }
+    }
+    pattern_nanoseconds.fetch_add(nanoseconds(Clock::now() - pattern_start),
+                                  std::memory_order_relaxed);
+    for (const Growth& g : b.growing) {
+      PixelState& s = state(g.x, g.y);
+      const SamplePoint* points = points_of(b, g.x - x0, g.y - y0);
+      for (auto k = static_cast<std::size_t>(s.count); k < g.want; ++k) {
+        const SamplePoint& p = points[k];
+        const double dx = (p.x - 0.5) * support, dy = (p.y - 0.5) * support;
+        b.film.push_back({.x = g.x + 0.5 + dx, .y = g.y + 0.5 + dy, .u = p.t});
+        b.requests.push_back({&s, plain_mean ? 1.0 : filter_.weight(dx, dy)});
+      }
+      s.count = static_cast<int>(g.want);
     }
     b.values.resize(b.film.size());
     tracer.trace_all(b.film, b.values);
     for (std::size_t i = 0; i < b.film.size(); ++i) {
       PixelState& s = *b.requests[i].pixel;
-      const double w = filter_.weight(b.requests[i].dx, b.requests[i].dy);
+      const double w = b.requests[i].weight;
       s.sum[0] += w * b.values[i].color.r;
       s.sum[1] += w * b.values[i].color.g;
       s.sum[2] += w * b.values[i].color.b;
@@ -154,8 +169,12 @@ Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
     return b.film.size();
   };
 
-  // Initial phase: every pixel's first points.
+  // Initial phase: every pixel's first points, after its state is reset (here, in parallel
+  // and while the tile is in cache, rather than 120 bytes a pixel in one pass before).
   each_tile([&](int x0, int y0, int x1, int y1, TileBuffers& b) {
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) state(x, y) = PixelState{};
+    }
     round(x0, y0, x1, y1, b, [&](int, int, std::size_t) { return initial; });
   });
   // Which pixels refine: those within two pixels of a 3x3 block whose initial samples
@@ -172,11 +191,30 @@ Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
     }
   };
   auto index = [&](int x, int y) { return static_cast<std::size_t>(y) * width + x; };
-  tbb::parallel_for(0, height, [&](int y) {
-    for (int x = 0; x < width; ++x) {
-      SampleSummary around;
-      over_neighbours(x, y, [&](int nx, int ny) { around.merge(state(nx, ny).summary); });
-      block_disagrees[index(x, y)] = around.needs_refinement(adaptive_.criteria);
+  // Each 3x3 block's summary in two passes of three merges, along rows and then down
+  // columns, by strips of rows that each keep the row merges they need to themselves.
+  constexpr int strip = 16;
+  tbb::parallel_for(0, (height + strip - 1) / strip, [&](int s) {
+    const int y0 = s * strip, y1 = std::min(height, y0 + strip);
+    const int r0 = std::max(0, y0 - 1), r1 = std::min(height, y1 + 1);
+    thread_local std::vector<SampleSummary> along_rows;
+    along_rows.assign(static_cast<std::size_t>(r1 - r0) * width, SampleSummary{});
+    for (int y = r0; y < r1; ++y) {
+      for (int x = 0; x < width; ++x) {
+        SampleSummary& row = along_rows[static_cast<std::size_t>(y - r0) * width + x];
+        for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx) {
+          row.merge(state(nx, y).summary);
+        }
+      }
+    }
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < width; ++x) {
+        SampleSummary around;
+        for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny) {
+          around.merge(along_rows[static_cast<std::size_t>(ny - r0) * width + x]);
+        }
+        block_disagrees[index(x, y)] = around.needs_refinement(adaptive_.criteria);
+      }
     }
   });
   tbb::parallel_for(0, height, [&](int y) {

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 
+#include "core/luminance.h"
 #include "render/sample_value.h"
 
 namespace shutter {
@@ -25,14 +27,54 @@ struct RefinementCriteria {
 
 // What the criteria need to know of a group of samples, gathered one sample at a time and
 // mergeable, so a pixel's group can grow without keeping its samples.
+// add() and merge() are inline: the progressive refiner calls them for every sample and nine
+// times per pixel.
 class SampleSummary {
  public:
-  void add(const SampleValue& s);
-  void merge(const SampleSummary& other);
+  void add(const SampleValue& s) {
+    if (count_ == 0) {
+      first_ = s;
+      low_ = high_ = s.color;
+    } else {
+      objects_differ_ |= s.object != first_.object;
+      signatures_differ_ |= s.signature != first_.signature;
+      hashes_differ_ |= s.trace_hash != first_.trace_hash;
+      low_ = lower(low_, s.color);
+      high_ = upper(high_, s.color);
+    }
+    const double y = luminance(s.color);
+    luminance_sum_ += y;
+    luminance_squares_ += y * y;
+    ++count_;
+  }
+
+  void merge(const SampleSummary& o) {
+    if (o.count_ == 0) return;
+    if (count_ == 0) {
+      *this = o;
+      return;
+    }
+    objects_differ_ |= o.objects_differ_ || o.first_.object != first_.object;
+    signatures_differ_ |= o.signatures_differ_ || o.first_.signature != first_.signature;
+    hashes_differ_ |= o.hashes_differ_ || o.first_.trace_hash != first_.trace_hash;
+    low_ = lower(low_, o.low_);
+    high_ = upper(high_, o.high_);
+    luminance_sum_ += o.luminance_sum_;
+    luminance_squares_ += o.luminance_squares_;
+    count_ += o.count_;
+  }
+
   std::size_t count() const { return count_; }
   bool needs_refinement(const RefinementCriteria& criteria) const;
 
  private:
+  static Color lower(const Color& a, const Color& b) {
+    return {std::min(a.r, b.r), std::min(a.g, b.g), std::min(a.b, b.b)};
+  }
+  static Color upper(const Color& a, const Color& b) {
+    return {std::max(a.r, b.r), std::max(a.g, b.g), std::max(a.b, b.b)};
+  }
+
   std::size_t count_ = 0;
   Color low_, high_;
   double luminance_sum_ = 0, luminance_squares_ = 0;
