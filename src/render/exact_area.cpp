@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace shutter {
 
@@ -22,7 +23,10 @@ double disk_box_area(double cx, double cy, double r, const Box2& box) {
   if (x0 >= x1 || y0 >= y1 || y0 >= r || y1 <= -r) return 0;
   // Inside each piece, the chord's top is either the circle or y1 and its bottom either the
   // circle or y0; they change only where the circle's height equals |y0| or |y1|.
-  std::array<double, 6> cuts{x0, x1};
+  // Unused slots hold +inf and sort to the end: sorting the whole array, of a size known at
+  // compile time, also keeps GCC 12 from a false -Warray-bounds in std::sort.
+  constexpr double unused = std::numeric_limits<double>::infinity();
+  std::array<double, 6> cuts{x0, x1, unused, unused, unused, unused};
   std::size_t count = 2;
   for (double y : {y0, y1}) {
     if (std::abs(y) < r) {
@@ -32,7 +36,7 @@ double disk_box_area(double cx, double cy, double r, const Box2& box) {
       }
     }
   }
-  std::sort(cuts.begin(), cuts.begin() + count);
+  std::sort(cuts.begin(), cuts.end());
   double area = 0;
   for (std::size_t i = 0; i + 1 < count; ++i) {
     const double a = cuts[i], b = cuts[i + 1];
