@@ -35,7 +35,7 @@ void run_encode(const EncodeOptions& o) {
                                    .height = first->height(),
                                    .fps = fps,
                                    .crf = o.video.crf,
-                                  .preset = o.video.preset});
+                                   .preset = o.video.preset});
   std::int64_t frame = 0;
   for (std::optional<Image> image = std::move(first); image; image = source->next()) {
     sink->write(frame++, *image);

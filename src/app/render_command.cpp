@@ -157,7 +157,7 @@ void run_render(const RenderOptions& o) {
                                    .height = settings.height,
                                    .fps = scene.animation.fps,
                                    .crf = o.video.crf,
-                                  .preset = o.video.preset});
+                                   .preset = o.video.preset});
 
   nlohmann::json frame_stats = nlohmann::json::array();
   ProgressLine progress(o.quiet, static_cast<std::int64_t>(frames.size()));

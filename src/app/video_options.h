@@ -4,16 +4,15 @@
 
 #include <string>
 
+#include "io/video_sink.h"
+
 namespace shutter {
 
-// The H.264 encoder's options, shared by every command that writes video.
+// The H.264 encoder's options, shared by every command that writes video; their defaults are
+// the encoder's own (io/video_sink.h).
 struct VideoOptions {
-  int crf = 18;
-  // x264's speed against compression. A render shares the cores with the encoder, and
-  // "veryfast" (no trellis, one reference frame) spends about 12 ms of CPU less per 640x360
-  // frame than "medium", x264's own default, roughly a third of its cost, for 0.3-1 dB of
-  // PSNR at CRF 18 on the wagon wheel and files of about the same size.
-  std::string preset = "veryfast";
+  int crf = VideoSettings{}.crf;
+  std::string preset = VideoSettings{}.preset;
 };
 
 void add_video_options(CLI::App& command, VideoOptions& options);

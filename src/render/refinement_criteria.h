@@ -27,7 +27,7 @@ struct RefinementCriteria {
 
 // What the criteria need to know of a group of samples, gathered one sample at a time and
 // mergeable, so a pixel's group can grow without keeping its samples.
-// add() and merge() are inline: the progressive refiner calls them for every sample and nine
+// add() and merge() are inline: the progressive refiner calls them for every sample and six
 // times per pixel.
 class SampleSummary {
  public:

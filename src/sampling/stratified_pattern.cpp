@@ -1,5 +1,6 @@
 #include "sampling/stratified_pattern.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "sampling/draw_fields.h"
@@ -11,8 +12,12 @@ std::size_t StratifiedPattern::generate(std::uint64_t key, std::span<SamplePoint
   const Strata s = balanced_strata(out.size(), dims_);
   // One draw per point, its fields the offsets within the cell; the regular lattice draws none.
   thread_local std::vector<std::uint64_t> draws;  // no allocation per pixel
-  draws.assign(out.size(), 0);
-  if (extent_ > 0) SplitMix64(key).fill(draws);
+  draws.resize(out.size());
+  if (extent_ > 0) {
+    SplitMix64(key).fill(draws);
+  } else {
+    std::fill(draws.begin(), draws.end(), 0);
+  }
   // A field's offset from the cell centre: (u - 1/2)·extent, so 0 when extent is 0.
   const double scale = extent_ * 0x1.0p-21, centre = 0.5 - 0.5 * extent_;
   const double ix_scale = 1.0 / s.nx, iy_scale = 1.0 / s.ny, it_scale = 1.0 / s.nt;
