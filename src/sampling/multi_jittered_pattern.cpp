@@ -27,17 +27,14 @@ std::size_t MultiJitteredPattern::generate(std::uint64_t key, std::span<SamplePo
   for (std::size_t j = 0; j < n; ++j) {
     random_permutation(second.subspan(j * m, m), 2, rng, row_slabs.subspan(j * m, m));
   }
-  const double fine = 1.0 / static_cast<double>(count);  // the width of a fine slab
+  const double fine = slab_scale(count);  // over the count fine slabs of each axis
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t cell = j * m + i;
       const std::uint64_t d = first[cell];
       // Column i's x is its slab among the n fine ones of the column, row j's y likewise.
-      out[cell].x =
-          (static_cast<std::uint32_t>(i * n + column_slabs[i * n + j]) + unit_of(field(d, 0))) *
-          fine;
-      out[cell].y =
-          (static_cast<std::uint32_t>(j * m + row_slabs[j * m + i]) + unit_of(field(d, 1))) * fine;
+      out[cell].x = slab_coordinate(slab_place(i * n + column_slabs[i * n + j], field(d, 0)), fine);
+      out[cell].y = slab_coordinate(slab_place(j * m + row_slabs[j * m + i], field(d, 1)), fine);
     }
   }
   if (dims_ == 3) {

@@ -15,8 +15,8 @@ std::size_t NRooksPattern::generate(std::uint64_t key, std::span<SamplePoint> ou
   const std::size_t stride = sizeof(SamplePoint) / sizeof(double);
   // Slab i of x holds point i: relabelling the points by their x slab leaves the set the same,
   // so only y and t need a permutation. x's place in its slab is the first draws' spare field.
-  const double inverse = 1.0 / static_cast<double>(n);
-  for (std::size_t i = 0; i < n; ++i) out[i].x = (i + unit_of(field(first[i], 2))) * inverse;
+  const double scale = slab_scale(n);
+  for (std::size_t i = 0; i < n; ++i) out[i].x = slab_coordinate(slab_place(i, field(first[i], 2)), scale);
   shuffled_strata(first, rng, scratch, &out.data()->y, stride);
   if (dims_ == 3) {
     shuffled_strata({draws.data() + n, n}, rng, scratch, &out.data()->t, stride);

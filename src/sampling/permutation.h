@@ -1,5 +1,6 @@
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -7,6 +8,29 @@
 #include "sampling/draw_fields.h"
 
 namespace shutter {
+
+// A slab index and a 21-bit place within the slab packed as one integer, slab·2^21 + place: the
+// numerator of the coordinate (slab + place·2^-21)/n over 2^21·n. Converted by slab_coordinate,
+// it costs one exact conversion and one multiplication where (slab + unit_of(place))/n costs two
+// conversions, an addition and a multiplication, and gives the same bits: 2^-21/n is 1/n
+// rounded, times a power of two, and the numerator is exact either way.
+constexpr std::uint64_t slab_place(std::uint64_t slab, std::uint32_t place) {
+  return slab << field_bits | place;
+}
+
+constexpr double slab_scale(std::size_t n) {
+  return 0x1.0p-21 / static_cast<double>(n);
+}
+
+// A packed slab and place (below 2^52, as any slab count a pixel can hold keeps it) as its
+// coordinate in [0, 1). Writing the integer into the mantissa of 2^52 and subtracting 2^52
+// converts it exactly and branch-free in a loop the compiler vectorises, where x86-64 before
+// AVX-512 has no vector conversion of 64-bit integers. The product stays below 1: the largest
+// numerator, 2^21·n - 1, is 2^-21/n short of 2^21·n, far more than rounding the scale can add.
+inline double slab_coordinate(std::uint64_t packed, double scale) {
+  constexpr std::uint64_t two_52_bits = 0x4330000000000000ULL;
+  return (std::bit_cast<double>(packed | two_52_bits) - 0x1.0p52) * scale;
+}
 
 // A uniformly random permutation of 0..n-1 into out (n = draws.size() = out.size()), taking
 // field `k` of each draw; rng supplies the rare replacement of a rejected field. Inside-out
@@ -28,9 +52,9 @@ inline void shuffled_strata(std::span<const std::uint64_t> draws, SplitMix64& rn
   const std::size_t n = draws.size();
   scratch.resize(n);
   random_permutation(draws, 0, rng, scratch);
-  const double inverse = 1.0 / static_cast<double>(n);
+  const double scale = slab_scale(n);
   for (std::size_t i = 0; i < n; ++i) {
-    out[i * stride] = (scratch[i] + unit_of(field(draws[i], 1))) * inverse;
+    out[i * stride] = slab_coordinate(slab_place(scratch[i], field(draws[i], 1)), scale);
   }
 }
 
