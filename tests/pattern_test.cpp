@@ -8,6 +8,7 @@
 #include "core/hash.h"
 #include "sampling/pattern_factory.h"
 #include "sampling/strata.h"
+#include "test_support.h"
 
 namespace shutter {
 namespace {
@@ -88,14 +89,21 @@ TEST_P(EveryPattern, SameKeyGivesSamePointsAndOtherPixelsDiffer) {
 INSTANTIATE_TEST_SUITE_P(Patterns, EveryPattern, ::testing::ValuesIn(every_variant()),
                          variant_name);
 
-std::vector<Variant> progressive_variants() {
+template <class Predicate>
+std::vector<Variant> variants_where(Predicate keep) {
   std::vector<Variant> v;
   for (const Variant& variant : every_variant()) {
-    const auto p =
-        make_pattern({.name = variant.name, .dims = variant.dims, .padded = variant.padded});
-    if (p->traits().progressive) v.push_back(variant);
+    if (keep(variant)) v.push_back(variant);
   }
   return v;
+}
+
+std::vector<Variant> progressive_variants() {
+  return variants_where([](const Variant& variant) {
+    return make_pattern({.name = variant.name, .dims = variant.dims, .padded = variant.padded})
+        ->traits()
+        .progressive;
+  });
 }
 
 class ProgressivePattern : public EveryPattern {};
@@ -108,6 +116,41 @@ TEST_P(ProgressivePattern, ExtendsItsPrefixes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Patterns, ProgressivePattern, ::testing::ValuesIn(progressive_variants()),
+                         variant_name);
+
+// A pixel's estimate is the mean over its points, so it is unbiased when the points, pooled,
+// are uniform over the cube: jointly, not only axis by axis. Pooled over 2048 pixels of 16
+// points, the counts in a 16x16 grid of (x, y) (16x16x16 of (x, y, t) in 3D) must pass a
+// chi-square bound. The regular lattice and semi-jitter's shrunken strata are not uniform by
+// design, so they are left out.
+std::vector<Variant> uniform_variants() {
+  return variants_where([](const Variant& variant) {
+    return variant.name != "regular" && variant.name != "semi-jittered";
+  });
+}
+
+class UniformPattern : public EveryPattern {};
+
+TEST_P(UniformPattern, PointsPooledOverPixelsAreUniformOverTheCube) {
+  const std::size_t n = 16, pixels = 2048, side = 16;
+  const std::size_t bins = GetParam().dims == 3 ? side * side * side : side * side;
+  std::vector<double> counts(bins, 0.0);
+  std::vector<SamplePoint> out(n);
+  for (std::size_t pixel = 0; pixel < pixels; ++pixel) {
+    ASSERT_EQ(pattern->generate(pixel_key(3, 1, static_cast<int>(pixel % 64),
+                                          static_cast<int>(pixel / 64)),
+                                out),
+              n);
+    for (const SamplePoint& p : out) {
+      const auto bin = [&](double v) { return static_cast<std::size_t>(v * side); };
+      counts[(bin(p.t) * side + bin(p.y)) * side + bin(p.x)] += 1;
+    }
+  }
+  EXPECT_TRUE(testing::chi_square_passes(
+      counts, static_cast<double>(n * pixels) / static_cast<double>(bins)));
+}
+
+INSTANTIATE_TEST_SUITE_P(Patterns, UniformPattern, ::testing::ValuesIn(uniform_variants()),
                          variant_name);
 
 TEST(PatternTraits, SayWhatEachPatternCanDo) {

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cmath>
 #include <filesystem>
+#include <span>
 #include <string>
 
 #include "scene/scene.h"
@@ -31,6 +33,16 @@ struct CommandResult {
 // Runs the shutter binary with `arguments` (shell-quoted by the caller), after the shell
 // commands in `setup` (resource limits, signal dispositions) when given.
 CommandResult run_shutter(const std::string& arguments, const std::string& setup = "");
+
+// Whether counts that should each be `expected` pass a chi-square test at the bound the
+// statistical tests use: the degrees of freedom (counts - 1) plus six standard deviations, so
+// that a fixed-seed test fails only on a real departure.
+inline bool chi_square_passes(std::span<const double> counts, double expected) {
+  double chi_square = 0;
+  for (double c : counts) chi_square += (c - expected) * (c - expected) / expected;
+  const double dof = static_cast<double>(counts.size() - 1);
+  return chi_square < dof + 6 * std::sqrt(2 * dof);
+}
 
 // A one-wheel orthographic scene at the origin, 8 spokes, turning at `speed` rev/s.
 Scene wheel_scene(double speed, int width = 64, int height = 36);

@@ -1,25 +1,38 @@
 #include "sampling/n_rooks_pattern.h"
 
+#include "core/vector_clones.h"
 #include "sampling/permutation.h"
 
 namespace shutter {
 
+namespace {
+
+// Point i in slab i of x, at its place there.
+SHUTTER_VECTOR_CLONES
+void write_x_slabs(const std::uint64_t* places, std::size_t n, SamplePoint* out) {
+  const double scale = slab_scale(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i].x = slab_coordinate(slab_place(i, field(places[i], 0)), scale);
+  }
+}
+
+}  // namespace
+
 std::size_t NRooksPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
   const std::size_t n = out.size();
   SplitMix64 rng(key);
+  // One draw per point (its places within the x, y and t slabs), then one per shuffled axis.
   thread_local std::vector<std::uint64_t> draws;  // no allocation per pixel
-  thread_local std::vector<std::uint32_t> scratch;
-  draws.resize(dims_ == 3 ? 2 * n : n);
+  draws.resize(n + (dims_ == 3 ? 2 : 1));
   rng.fill(draws);
-  const std::span<const std::uint64_t> first(draws.data(), n);
+  const std::span<const std::uint64_t> places(draws.data(), n);
   const std::size_t stride = sizeof(SamplePoint) / sizeof(double);
   // Slab i of x holds point i: relabelling the points by their x slab leaves the set the same,
-  // so only y and t need a permutation. x's place in its slab is the first draws' spare field.
-  const double scale = slab_scale(n);
-  for (std::size_t i = 0; i < n; ++i) out[i].x = slab_coordinate(slab_place(i, field(first[i], 2)), scale);
-  shuffled_strata(first, rng, scratch, &out.data()->y, stride);
+  // so only y and t need an order.
+  write_x_slabs(places.data(), n, out.data());
+  shuffles_.strata(draws[n], places, 1, rng, &out.data()->y, stride);
   if (dims_ == 3) {
-    shuffled_strata({draws.data() + n, n}, rng, scratch, &out.data()->t, stride);
+    shuffles_.strata(draws[n + 1], places, 2, rng, &out.data()->t, stride);
   } else {
     for (SamplePoint& p : out) p.t = 0;
   }

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "sampling/pattern.h"
+#include "sampling/slab_shuffles.h"
 
 namespace shutter {
 
@@ -27,6 +28,7 @@ class PaddedPattern final : public Pattern {
 
  private:
   std::unique_ptr<Pattern> spatial_;
+  SlabShuffles shuffles_;
 };
 
 }  // namespace shutter

@@ -3,7 +3,6 @@
 #include <bit>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "sampling/draw_fields.h"
 
@@ -25,8 +24,8 @@ constexpr double slab_scale(std::size_t n) {
 // A packed slab and place (below 2^52, as any slab count a pixel can hold keeps it) as its
 // coordinate in [0, 1). Writing the integer into the mantissa of 2^52 and subtracting 2^52
 // converts it exactly and branch-free in a loop the compiler vectorises, where x86-64 before
-// AVX-512 has no vector conversion of 64-bit integers. The product stays below 1: the largest
-// numerator, 2^21·n - 1, is 2^-21/n short of 2^21·n, far more than rounding the scale can add.
+// AVX-512 has no vector conversion of 64-bit integers. The product stays below 1: the largest,
+// (2^21·n - 1)·2^-21/n, is 2^-21/n short of 1, far more than rounding the scale can add.
 inline double slab_coordinate(std::uint64_t packed, double scale) {
   constexpr std::uint64_t two_52_bits = 0x4330000000000000ULL;
   return (std::bit_cast<double>(packed | two_52_bits) - 0x1.0p52) * scale;
@@ -41,20 +40,6 @@ inline void random_permutation(std::span<const std::uint64_t> draws, int k, Spli
     const std::uint32_t j = field_below(field(draws[i], k), static_cast<std::uint32_t>(i + 1), rng);
     out[i] = out[j];
     out[j] = static_cast<std::uint32_t>(i);
-  }
-}
-
-// n values, one uniformly placed in each of n equal slabs of [0,1), in random order: a shuffled
-// 1D stratification, written to out[0], out[stride], ... It takes draws[i]'s fields 0 (the
-// shuffle) and 1 (the place within the slab) and leaves field 2 to the caller.
-inline void shuffled_strata(std::span<const std::uint64_t> draws, SplitMix64& rng,
-                            std::vector<std::uint32_t>& scratch, double* out, std::size_t stride) {
-  const std::size_t n = draws.size();
-  scratch.resize(n);
-  random_permutation(draws, 0, rng, scratch);
-  const double scale = slab_scale(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i * stride] = slab_coordinate(slab_place(scratch[i], field(draws[i], 1)), scale);
   }
 }
 

@@ -14,8 +14,9 @@
 
 namespace shutter {
 
-// A small pool of point sets per size n, built on first use with fixed seeds and then shared
-// by every pixel and thread, for the object's lifetime. Building blocks the other callers of
+// A small pool of point sets per size n (a fixed number of sets, or one that depends on n),
+// built on first use with fixed seeds and then shared by every pixel and thread, for the
+// object's lifetime. Building blocks the other callers of
 // the same pool until done (once per size per run). Every pixel asks, so asking again for the
 // size asked last writes nothing shared: no lock, no reference count, no cache line bouncing
 // between the cores. Point is SamplePoint, or whatever form a pattern randomises fastest.
@@ -25,9 +26,12 @@ class PrecomputedSets {
   using Set = std::vector<Point>;
   using Pool = std::vector<Set>;
   using Builder = std::function<Set(std::size_t n, std::uint64_t seed)>;
+  using PoolSize = std::function<std::size_t(std::size_t n)>;
 
+  PrecomputedSets(PoolSize pool_size, Builder builder)
+      : pool_size_(std::move(pool_size)), builder_(std::move(builder)) {}
   PrecomputedSets(std::size_t pool_size, Builder builder)
-      : pool_size_(pool_size), builder_(std::move(builder)) {}
+      : PrecomputedSets([pool_size](std::size_t) { return pool_size; }, std::move(builder)) {}
 
   const Pool& get(std::size_t n) const {
     if (const Entry* last = last_.load(std::memory_order_acquire); last && last->n == n) {
@@ -37,7 +41,7 @@ class PrecomputedSets {
     auto [it, inserted] = pools_.try_emplace(n, Entry{n, {}});
     if (inserted) {
       // Seeds do not depend on n, so a progressive design of n points is a prefix of one of 2n.
-      for (std::size_t i = 0; i < pool_size_; ++i) {
+      for (std::size_t i = 0, size = pool_size_(n); i < size; ++i) {
         it->second.pool.push_back(builder_(n, mix64(i + 1)));
       }
     }
@@ -50,7 +54,7 @@ class PrecomputedSets {
     std::size_t n;
     Pool pool;
   };
-  std::size_t pool_size_;
+  PoolSize pool_size_;
   Builder builder_;
   mutable std::mutex mutex_;
   mutable std::map<std::size_t, Entry> pools_;  // map nodes never move

@@ -1,0 +1,60 @@
+#include "sampling/slab_shuffles.h"
+
+#include <algorithm>
+#include <bit>
+#include <vector>
+
+#include "core/vector_clones.h"
+#include "sampling/permutation.h"
+
+namespace shutter {
+
+namespace {
+
+// A uniformly random permutation followed by itself, so that the n entries from any position r
+// on are one contiguous read.
+std::vector<std::uint32_t> twice_over_permutation(std::size_t n, std::uint64_t seed) {
+  SplitMix64 rng(seed);
+  std::vector<std::uint64_t> draws(n);
+  rng.fill(draws);
+  std::vector<std::uint32_t> twice(2 * n);
+  random_permutation(draws, 0, rng, std::span(twice).first(n));
+  std::copy_n(twice.begin(), n, twice.begin() + static_cast<std::ptrdiff_t>(n));
+  return twice;
+}
+
+SHUTTER_VECTOR_CLONES
+void write_strata(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
+                  std::uint32_t n, double* out, std::size_t stride) {
+  const double scale = slab_scale(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    out[i * stride] = slab_coordinate(slab_place(slabs[i], field(places[i], place_field)), scale);
+  }
+}
+
+}  // namespace
+
+SlabShuffles::SlabShuffles() : pool_(pool_size, twice_over_permutation) {}
+
+std::size_t SlabShuffles::pool_size(std::size_t n) {
+  const std::size_t fitting = (std::size_t{1} << 20) / std::max<std::size_t>(n, 1);
+  return std::bit_floor(std::clamp<std::size_t>(fitting, 8, 256));
+}
+
+SlabShuffles::Order SlabShuffles::order(std::size_t n, std::uint64_t choice,
+                                        SplitMix64& rng) const {
+  const auto count = static_cast<std::uint32_t>(n);
+  const std::uint32_t r = field_below(field(choice, 1), count, rng);
+  const std::uint32_t s = field_below(field(choice, 2), count, rng);
+  const auto& pool = pool_.get(n);
+  return {pool[field(choice, 0) % pool.size()].data() + r, s, count};
+}
+
+void SlabShuffles::strata(std::uint64_t choice, std::span<const std::uint64_t> places,
+                          int place_field, SplitMix64& rng, double* out,
+                          std::size_t stride) const {
+  const auto n = static_cast<std::uint32_t>(places.size());
+  write_strata(order(n, choice, rng), places.data(), place_field, n, out, stride);
+}
+
+}  // namespace shutter

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "core/split_mix64.h"
+#include "sampling/draw_fields.h"
+#include "sampling/precomputed_sets.h"
+
+namespace shutter {
+
+// Random orders of n equal slabs for the per-pixel Latin-hypercube axes (n-rooks, multi-jittered,
+// padded time). A Fisher–Yates shuffle per pixel is a chain of dependent steps, as slow as
+// tracing a tenth of the pixel's rays; instead a pool of uniformly random permutations per n is
+// built once (fixed seeds), and a pixel takes one of them rotated in position by r and in slab
+// by s, both uniform in [0, n): the pooled Latin hypercube toroidally shifted by whole slabs, the
+// lecture's reuse of precomputed sets. Every point stays uniform over its axis, each slab still
+// holds one point, and a pixel's places within the slabs are its own, so no two pixels repeat
+// each other. The pool is large enough (256 permutations up to n = 4096) that pairs of
+// positions are as uniform as a fresh shuffle's over a 100 x 100 patch of pixels, whose pair
+// statistics are what sets an n-rooks pixel's variance (tests/slab_shuffles_test.cpp).
+class SlabShuffles {
+ public:
+  SlabShuffles();
+
+  // How many permutations (or other per-pixel arrangements) a pool of size n holds: 256,
+  // fewer beyond n = 4096 so that a pool stays under 8 MB up to 2^17 slabs, and never
+  // under 8. A power of two, so that a field's low bits pick one.
+  static std::size_t pool_size(std::size_t n);
+
+  // An order of n slabs: a pooled permutation rotated in position by r and in slab by s.
+  class Order {
+   public:
+    Order(const std::uint32_t* rotated, std::uint32_t s, std::uint32_t n)
+        : rotated_(rotated), s_(s), n_(n) {}
+    // The slab in position i < n; branch-free, so loops over it vectorise.
+    std::uint32_t operator[](std::uint32_t i) const {
+      const std::uint32_t shifted = rotated_[i] + s_;
+      return shifted >= n_ ? shifted - n_ : shifted;
+    }
+
+   private:
+    const std::uint32_t* rotated_;
+    std::uint32_t s_, n_;
+  };
+
+  // The order of 0..n-1 that the three fields of `choice` pick (the pool entry, r and s); rng
+  // supplies the rare replacement of a rejected field.
+  Order order(std::size_t n, std::uint64_t choice, SplitMix64& rng) const;
+
+  // n values, one uniformly placed in each of n equal slabs of [0,1), in the order `choice`
+  // picks, written to out[0], out[stride], ...; value i's place within its slab is field
+  // `place_field` of places[i] (n = places.size()).
+  void strata(std::uint64_t choice, std::span<const std::uint64_t> places, int place_field,
+              SplitMix64& rng, double* out, std::size_t stride) const;
+
+ private:
+  PrecomputedSets<std::uint32_t> pool_;  // each permutation written twice over
+};
+
+}  // namespace shutter

@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+#include <vector>
+
+#include "core/hash.h"
+#include "sampling/slab_shuffles.h"
+#include "test_support.h"
+
+namespace shutter {
+namespace {
+
+std::vector<std::uint32_t> order_of(const SlabShuffles& shuffles, std::size_t n,
+                                    std::uint64_t choice) {
+  SplitMix64 rng(choice);
+  const SlabShuffles::Order order = shuffles.order(n, choice, rng);
+  std::vector<std::uint32_t> slabs(n);
+  for (std::uint32_t i = 0; i < n; ++i) slabs[i] = order[i];
+  return slabs;
+}
+
+TEST(SlabShuffles, EveryOrderIsAPermutation) {
+  const SlabShuffles shuffles;
+  for (std::size_t n = 1; n <= 300; ++n) {
+    for (std::uint64_t c = 0; c < 20; ++c) {
+      auto slabs = order_of(shuffles, n, mix64(c * 1000 + n));
+      std::sort(slabs.begin(), slabs.end());
+      std::vector<std::uint32_t> identity(n);
+      std::iota(identity.begin(), identity.end(), 0u);
+      ASSERT_EQ(slabs, identity) << "n " << n;
+    }
+  }
+}
+
+// The rotations make every position's slab uniform over the choices, and the pool is large
+// enough that pairs of positions, whose statistics set an n-rooks pixel's variance, are as
+// uniform as a fresh shuffle's to what 10,000 pixels (a 100 x 100 patch) can tell: for an order
+// of 8, each position's counts and the ordered pairs of the first two positions pass a
+// chi-square bound. A pool of 32 fails the pairs (chi-square 254 against a bound of 118).
+TEST(SlabShuffles, PositionsAndPairsAreUniformOverChoices) {
+  const SlabShuffles shuffles;
+  const std::size_t n = 8, choices = 10000;
+  std::vector<std::vector<double>> position(n, std::vector<double>(n, 0.0));
+  std::vector<double> pair(n * n, 0.0);
+  for (std::uint64_t c = 0; c < choices; ++c) {
+    const auto slabs = order_of(shuffles, n, mix64(c + 1));
+    for (std::size_t i = 0; i < n; ++i) position[i][slabs[i]] += 1;
+    pair[slabs[0] * n + slabs[1]] += 1;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_TRUE(testing::chi_square_passes(position[i], static_cast<double>(choices) / n))
+        << "position " << i;
+  }
+  std::vector<double> distinct_pairs;
+  for (std::size_t a = 0; a < n; ++a) {
+    EXPECT_EQ(pair[a * n + a], 0.0);  // a permutation never repeats a slab
+    for (std::size_t b = 0; b < n; ++b) {
+      if (a != b) distinct_pairs.push_back(pair[a * n + b]);
+    }
+  }
+  EXPECT_TRUE(testing::chi_square_passes(
+      distinct_pairs, static_cast<double>(choices) / static_cast<double>(n * (n - 1))));
+}
+
+// Neighbouring pixels should rarely share an order: a pool of 256 with 16 x 16 rotations holds
+// 65,536 orders of 16, so 1,000 choices repeat about 8 by the birthday bound; at most 15 here.
+TEST(SlabShuffles, ChoicesRarelyRepeatAnOrder) {
+  const SlabShuffles shuffles;
+  std::set<std::vector<std::uint32_t>> seen;
+  for (std::uint64_t c = 0; c < 1000; ++c) seen.insert(order_of(shuffles, 16, mix64(c + 7)));
+  EXPECT_GE(seen.size(), 985u);
+}
+
+}  // namespace
+}  // namespace shutter
