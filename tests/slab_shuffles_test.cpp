@@ -36,36 +36,39 @@ TEST(SlabShuffles, EveryOrderIsAPermutation) {
 
 // The rotations make every position's slab uniform over the choices, and the pool is large
 // enough that pairs of positions, whose statistics set an n-rooks pixel's variance, are as
-// uniform as a fresh shuffle's to what 10,000 pixels (a 100 x 100 patch) can tell: for an order
-// of 8, each position's counts and the ordered pairs of the first two positions pass a
-// chi-square bound. A pool of 32 fails the pairs (chi-square 254 against a bound of 118).
+// uniform as a fresh shuffle's to what 10,000 pixels (a 100 x 100 patch) can tell: for orders of
+// 2 to 32, each position's counts and the ordered pairs of the first two positions pass a
+// chi-square bound. Pools of 2048/n permutations, at most 256, fail at n = 6, 7 and 9.
 TEST(SlabShuffles, PositionsAndPairsAreUniformOverChoices) {
   const SlabShuffles shuffles;
-  const std::size_t n = 8, choices = 10000;
-  std::vector<std::vector<double>> position(n, std::vector<double>(n, 0.0));
-  std::vector<double> pair(n * n, 0.0);
-  for (std::uint64_t c = 0; c < choices; ++c) {
-    const auto slabs = order_of(shuffles, n, mix64(c + 1));
-    for (std::size_t i = 0; i < n; ++i) position[i][slabs[i]] += 1;
-    pair[slabs[0] * n + slabs[1]] += 1;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    EXPECT_TRUE(testing::chi_square_passes(position[i], static_cast<double>(choices) / n))
-        << "position " << i;
-  }
-  std::vector<double> distinct_pairs;
-  for (std::size_t a = 0; a < n; ++a) {
-    EXPECT_EQ(pair[a * n + a], 0.0);  // a permutation never repeats a slab
-    for (std::size_t b = 0; b < n; ++b) {
-      if (a != b) distinct_pairs.push_back(pair[a * n + b]);
+  const std::size_t choices = 10000;
+  for (std::size_t n : {2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 12u, 16u, 32u}) {
+    std::vector<std::vector<double>> position(n, std::vector<double>(n, 0.0));
+    std::vector<double> pair(n * n, 0.0);
+    for (std::uint64_t c = 0; c < choices; ++c) {
+      const auto slabs = order_of(shuffles, n, mix64(c + 1));
+      for (std::size_t i = 0; i < n; ++i) position[i][slabs[i]] += 1;
+      pair[slabs[0] * n + slabs[1]] += 1;
     }
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_TRUE(testing::chi_square_passes(position[i], static_cast<double>(choices) / n))
+          << "n " << n << " position " << i;
+    }
+    std::vector<double> distinct_pairs;
+    for (std::size_t a = 0; a < n; ++a) {
+      EXPECT_EQ(pair[a * n + a], 0.0);  // a permutation never repeats a slab
+      for (std::size_t b = 0; b < n; ++b) {
+        if (a != b) distinct_pairs.push_back(pair[a * n + b]);
+      }
+    }
+    EXPECT_TRUE(testing::chi_square_passes(
+        distinct_pairs, static_cast<double>(choices) / static_cast<double>(n * (n - 1))))
+        << "n " << n;
   }
-  EXPECT_TRUE(testing::chi_square_passes(
-      distinct_pairs, static_cast<double>(choices) / static_cast<double>(n * (n - 1))));
 }
 
-// Neighbouring pixels should rarely share an order: a pool of 256 with 16 x 16 rotations holds
-// 65,536 orders of 16, so 1,000 choices repeat about 8 by the birthday bound; at most 15 here.
+// Neighbouring pixels should rarely share an order: a pool of 512 with 16 x 16 rotations holds
+// 131,072 orders of 16, so 1,000 choices repeat about 4 by the birthday bound; at most 15 here.
 TEST(SlabShuffles, ChoicesRarelyRepeatAnOrder) {
   const SlabShuffles shuffles;
   std::set<std::vector<std::uint32_t>> seen;

@@ -1,7 +1,9 @@
 #include "sampling/slab_shuffles.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <numeric>
 #include <vector>
 
 #include "core/vector_clones.h"
@@ -23,6 +25,26 @@ std::vector<std::uint32_t> twice_over_permutation(std::size_t n, std::uint64_t s
   return twice;
 }
 
+// Below six slabs a pool of random permutations would favour some of the few there are (24 of
+// four), so a pixel picks among all of them: every permutation of n, each followed by itself,
+// one after another.
+constexpr std::size_t enumerated_below = 6;
+
+const std::vector<std::uint32_t>& every_permutation_twice_over(std::size_t n) {
+  static const auto tables = [] {
+    std::array<std::vector<std::uint32_t>, enumerated_below> t;
+    for (std::size_t k = 1; k < enumerated_below; ++k) {
+      std::vector<std::uint32_t> p(k);
+      std::iota(p.begin(), p.end(), 0u);
+      do {
+        for (int twice = 0; twice < 2; ++twice) t[k].insert(t[k].end(), p.begin(), p.end());
+      } while (std::next_permutation(p.begin(), p.end()));
+    }
+    return t;
+  }();
+  return tables[n];
+}
+
 SHUTTER_VECTOR_CLONES
 void write_strata(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
                   std::uint32_t n, double* out, std::size_t stride) {
@@ -37,15 +59,20 @@ void write_strata(SlabShuffles::Order slabs, const std::uint64_t* places, int pl
 SlabShuffles::SlabShuffles() : pool_(pool_size, twice_over_permutation) {}
 
 std::size_t SlabShuffles::pool_size(std::size_t n) {
-  const std::size_t fitting = (std::size_t{1} << 20) / std::max<std::size_t>(n, 1);
-  return std::bit_floor(std::clamp<std::size_t>(fitting, 8, 256));
+  return std::clamp<std::size_t>(std::bit_ceil(8192 / std::max<std::size_t>(n, 1)), 8, 1024);
 }
 
 SlabShuffles::Order SlabShuffles::order(std::size_t n, std::uint64_t choice,
                                         SplitMix64& rng) const {
   const auto count = static_cast<std::uint32_t>(n);
+  if (count == 0) return {nullptr, 0, 0};
   const std::uint32_t r = field_below(field(choice, 1), count, rng);
   const std::uint32_t s = field_below(field(choice, 2), count, rng);
+  if (n < enumerated_below) {
+    const auto& all = every_permutation_twice_over(n);
+    const auto permutations = static_cast<std::uint32_t>(all.size() / (2 * n));
+    return {all.data() + 2 * n * field_below(field(choice, 0), permutations, rng) + r, s, count};
+  }
   const auto& pool = pool_.get(n);
   return {pool[field(choice, 0) % pool.size()].data() + r, s, count};
 }

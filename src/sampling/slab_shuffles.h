@@ -16,16 +16,18 @@ namespace shutter {
 // by s, both uniform in [0, n): the pooled Latin hypercube toroidally shifted by whole slabs, the
 // lecture's reuse of precomputed sets. Every point stays uniform over its axis, each slab still
 // holds one point, and a pixel's places within the slabs are its own, so no two pixels repeat
-// each other. The pool is large enough (256 permutations up to n = 4096) that pairs of
+// each other. The pool is large enough (8192/n permutations, at least 8) that pairs of
 // positions are as uniform as a fresh shuffle's over a 100 x 100 patch of pixels, whose pair
-// statistics are what sets an n-rooks pixel's variance (tests/slab_shuffles_test.cpp).
+// statistics are what sets an n-rooks pixel's variance (tests/slab_shuffles_test.cpp); below
+// six slabs a pixel picks among all the permutations there are.
 class SlabShuffles {
  public:
   SlabShuffles();
 
-  // How many permutations (or other per-pixel arrangements) a pool of size n holds: 256,
-  // fewer beyond n = 4096 so that a pool stays under 8 MB up to 2^17 slabs, and never
-  // under 8. A power of two, so that a field's low bits pick one.
+  // How many permutations (or other per-pixel arrangements) a pool of size n holds: 8192/n
+  // rounded up to a power of two (so that a field's low bits pick one), between 8 and 1024.
+  // What matters is the pool's count of entries and rotations, n times this, and a pool stays
+  // at 64 KB up to n = 1024, in a core's cache beside the scene.
   static std::size_t pool_size(std::size_t n);
 
   // An order of n slabs: a pooled permutation rotated in position by r and in slab by s.
