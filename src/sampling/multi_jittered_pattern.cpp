@@ -1,5 +1,7 @@
 #include "sampling/multi_jittered_pattern.h"
 
+#include <algorithm>
+
 #include "core/vector_clones.h"
 #include "sampling/permutation.h"
 #include "sampling/strata.h"
@@ -36,24 +38,25 @@ std::vector<CellSlabs> shuffled_arrangement(std::size_t count, std::uint64_t see
   return cells;
 }
 
-// x and y of every cell: the arrangement's slabs rotated by c and d, in the columns' and rows'
-// orders, at the cells' places.
+// x and y of every cell: the arrangement's slabs rotated by c and d, after the first fine slab
+// of the cell's column and row in their per-pixel orders, at the cell's places. One flat loop:
+// the columns' and rows' first slabs come tiled per cell, since a loop per row of a few cells
+// spends as long setting up as computing.
 template <class CellSlabs>
 SHUTTER_VECTOR_CLONES void place_cells(const CellSlabs* arrangement, std::uint32_t c,
                                        std::uint32_t d, const std::uint32_t* column_first,
-                                       SlabShuffles::Order rows, std::uint32_t m, std::uint32_t n,
-                                       const std::uint64_t* places, SamplePoint* out) {
-  const double fine = slab_scale(std::size_t{m} * n);  // over the m·n fine slabs of each axis
-  for (std::size_t j = 0, cell = 0; j < n; ++j) {
-    const std::uint32_t row_first = rows[static_cast<std::uint32_t>(j)] * m;
-    for (std::size_t i = 0; i < m; ++i, ++cell) {
-      const std::uint64_t p = places[cell];
-      std::uint32_t x = arrangement[cell].x + c, y = arrangement[cell].y + d;
-      x = x >= n ? x - n : x;  // branch-free, so the loop vectorises
-      y = y >= m ? y - m : y;
-      out[cell].x = slab_coordinate(slab_place(column_first[i] + x, field(p, 0)), fine);
-      out[cell].y = slab_coordinate(slab_place(row_first + y, field(p, 1)), fine);
-    }
+                                       const std::uint32_t* row_first, std::uint32_t m,
+                                       std::uint32_t n, const std::uint64_t* places,
+                                       SamplePoint* out) {
+  const std::size_t count = std::size_t{m} * n;
+  const double fine = slab_scale(count);  // over the m·n fine slabs of each axis
+  for (std::size_t cell = 0; cell < count; ++cell) {
+    const std::uint64_t p = places[cell];
+    std::uint32_t x = arrangement[cell].x + c, y = arrangement[cell].y + d;
+    x = x >= n ? x - n : x;  // branch-free, so the loop vectorises
+    y = y >= m ? y - m : y;
+    out[cell].x = slab_coordinate(slab_place(column_first[cell] + x, field(p, 0)), fine);
+    out[cell].y = slab_coordinate(slab_place(row_first[cell] + y, field(p, 1)), fine);
   }
 }
 
@@ -71,9 +74,9 @@ std::size_t MultiJitteredPattern::generate(std::uint64_t key, std::span<SamplePo
   // One draw per point (its places within the x, y and t slabs), then one for the arrangement
   // and its rotations, and one each for the orders of the columns, the rows and time.
   thread_local std::vector<std::uint64_t> draws;  // no allocation per pixel
-  thread_local std::vector<std::uint32_t> column_first;
+  thread_local std::vector<std::uint32_t> firsts;  // of each cell's column, then of its row
   draws.resize(count + 4);
-  column_first.resize(m);
+  firsts.resize(2 * count);
   rng.fill(draws);
   const std::span<const std::uint64_t> places(draws.data(), count);
   const std::uint64_t* const choices = draws.data() + count;
@@ -82,11 +85,18 @@ std::size_t MultiJitteredPattern::generate(std::uint64_t key, std::span<SamplePo
   const CellSlabs* const arrangement = pool[field(choices[0], 0) % pool.size()].data();
   const std::uint32_t c = field_below(field(choices[0], 1), n, rng);
   const std::uint32_t d = field_below(field(choices[0], 2), m, rng);
-  // Column i's fine x slabs start at columns[i]·n, row j's fine y slabs at rows[j]·m.
+  // Column i's fine x slabs start at columns[i]·n, row j's fine y slabs at rows[j]·m; cell
+  // (i, j) at j·m + i.
   const SlabShuffles::Order columns = columns_.order(m, choices[1], rng);
   const SlabShuffles::Order rows = rows_.order(n, choices[2], rng);
+  std::uint32_t* const column_first = firsts.data();
+  std::uint32_t* const row_first = firsts.data() + count;
   for (std::uint32_t i = 0; i < m; ++i) column_first[i] = columns[i] * n;
-  place_cells(arrangement, c, d, column_first.data(), rows, m, n, places.data(), out.data());
+  for (std::size_t cell = m; cell < count; ++cell) column_first[cell] = column_first[cell - m];
+  for (std::uint32_t j = 0; j < n; ++j) {
+    std::fill_n(row_first + std::size_t{j} * m, m, rows[j] * m);
+  }
+  place_cells(arrangement, c, d, column_first, row_first, m, n, places.data(), out.data());
   if (dims_ == 3) {
     time_.strata(choices[3], places, 2, rng, &out.data()->t, sizeof(SamplePoint) / sizeof(double));
   } else {
