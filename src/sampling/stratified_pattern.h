@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cstdint>
+
 #include "sampling/pattern.h"
+#include "sampling/precomputed_sets.h"
 
 namespace shutter {
 
@@ -15,12 +18,16 @@ namespace shutter {
 // In 3D, space and shutter time are stratified jointly: the K×K×K case of DESIGN §2.
 class StratifiedPattern final : public BasicPattern {
  public:
-  StratifiedPattern(std::string name, int dims, double extent)
-      : BasicPattern(std::move(name), dims, {.needs_count = true}), extent_(extent) {}
+  StratifiedPattern(std::string name, int dims, double extent);
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
  private:
-  double extent_;
+  // Where each cell's jitter starts, per axis, in units of 2^-22 of a cell (the .cpp says why).
+  struct CellStarts {
+    std::uint64_t x, y, t;
+  };
+  std::uint64_t span_;  // half the jitter's width, in those units: extent·2^21
+  PrecomputedSets<CellStarts> starts_;  // one set per n
 };
 
 }  // namespace shutter
