@@ -119,9 +119,9 @@ INSTANTIATE_TEST_SUITE_P(Patterns, ProgressivePattern, ::testing::ValuesIn(progr
                          variant_name);
 
 // A pixel's estimate is the mean over its points, so it is unbiased when the points, pooled,
-// are uniform over the cube: jointly, not only axis by axis. Pooled over 2048 pixels of 16
+// are uniform over the cube: jointly, not only axis by axis. Pooled over 131,072 pixels of 16
 // points, the counts in a 16x16 grid of (x, y) (16x16x16 of (x, y, t) in 3D) must pass a
-// chi-square bound. The regular lattice and semi-jitter's shrunken strata are not uniform by
+// chi-square bound (multi-jittered without its fine rotations fails it: 648 against 390). The regular lattice and semi-jitter's shrunken strata are not uniform by
 // design, so they are left out.
 std::vector<Variant> uniform_variants() {
   return variants_where([](const Variant& variant) {
@@ -132,7 +132,7 @@ std::vector<Variant> uniform_variants() {
 class UniformPattern : public EveryPattern {};
 
 TEST_P(UniformPattern, PointsPooledOverPixelsAreUniformOverTheCube) {
-  const std::size_t n = 16, pixels = 2048, side = 16;
+  const std::size_t n = 16, pixels = 131072, side = 16;
   const std::size_t bins = GetParam().dims == 3 ? side * side * side : side * side;
   std::vector<double> counts(bins, 0.0);
   std::vector<SamplePoint> out(n);

@@ -15,24 +15,25 @@ namespace shutter {
 //
 // Shuffling per pixel would cost a permutation per column and row, so a pool of shuffled
 // arrangements per N (as many as a SlabShuffles pool holds) is built once (fixed seeds), and a
-// pixel takes one with changes that keep both properties: its columns and its rows put in
-// pooled random orders (SlabShuffles), every column's fine x slabs rotated by one c and every
-// row's fine y slabs by one d, and its own places within the fine slabs. The rotations make
-// each point uniform over the square, jointly in x and y: without them a pixel's mean would be
+// pixel takes one with changes that keep both properties: its columns rotated by a whole
+// columns and its rows by b rows, every column's fine x slabs rotated by one c and every row's
+// fine y slabs by one d, and its own places within the fine slabs. The fine rotations make
+// each point uniform within its cell, jointly in x and y: without them a pixel's mean would be
 // biased (tests/pattern_test.cpp, PointsPooledOverPixelsAreUniformOverTheCube, catches it).
 class MultiJitteredPattern final : public BasicPattern {
  public:
   explicit MultiJitteredPattern(int dims);
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
- private:
-  // A cell's fine slab among the n of its column (x) and among the m of its row (y).
-  struct CellSlabs {
-    std::uint32_t x, y;
+  // A cell of an arrangement: the first fine x slab of its column and its fine slab among the
+  // n of the column, the first fine y slab of its row and its fine slab among the m of the row.
+  struct Cell {
+    std::uint32_t column_first, x, row_first, y;
   };
-  PrecomputedSets<CellSlabs> arrangements_;
-  // Apart, so that each keeps asking its pool for one size (PrecomputedSets' fast path).
-  SlabShuffles columns_, rows_, time_;
+
+ private:
+  PrecomputedSets<Cell> arrangements_;
+  SlabShuffles time_;
 };
 
 }  // namespace shutter
