@@ -17,23 +17,15 @@ std::vector<MultiJitteredPattern::Cell> shuffled_arrangement(std::size_t count,
   const std::size_t m = s.nx, n = s.ny;
   SplitMix64 rng(seed);
   std::vector<MultiJitteredPattern::Cell> cells(count);
-  std::vector<std::uint64_t> draws;
-  std::vector<std::uint32_t> order;
   for (std::size_t i = 0; i < m; ++i) {
-    draws.resize(n);
-    order.resize(n);
-    rng.fill(draws);
-    random_permutation(draws, 0, rng, order);
+    const auto order = random_permutation(n, rng);
     for (std::size_t j = 0; j < n; ++j) {
       cells[j * m + i].column_first = static_cast<std::uint32_t>(i * n);
       cells[j * m + i].x = order[j];
     }
   }
   for (std::size_t j = 0; j < n; ++j) {
-    draws.resize(m);
-    order.resize(m);
-    rng.fill(draws);
-    random_permutation(draws, 0, rng, order);
+    const auto order = random_permutation(m, rng);
     for (std::size_t i = 0; i < m; ++i) {
       cells[j * m + i].row_first = static_cast<std::uint32_t>(j * m);
       cells[j * m + i].y = order[i];

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "sampling/draw_fields.h"
 
@@ -41,6 +42,16 @@ inline void random_permutation(std::span<const std::uint64_t> draws, int k, Spli
     out[i] = out[j];
     out[j] = static_cast<std::uint32_t>(i);
   }
+}
+
+// A uniformly random permutation of 0..n-1 from rng's next draws, for the precomputed pools,
+// where a permutation's allocations do not matter.
+inline std::vector<std::uint32_t> random_permutation(std::size_t n, SplitMix64& rng) {
+  std::vector<std::uint64_t> draws(n);
+  rng.fill(draws);
+  std::vector<std::uint32_t> permutation(n);
+  random_permutation(draws, 0, rng, permutation);
+  return permutation;
 }
 
 }  // namespace shutter

@@ -17,10 +17,8 @@ namespace {
 // on are one contiguous read.
 std::vector<std::uint32_t> twice_over_permutation(std::size_t n, std::uint64_t seed) {
   SplitMix64 rng(seed);
-  std::vector<std::uint64_t> draws(n);
-  rng.fill(draws);
-  std::vector<std::uint32_t> twice(2 * n);
-  random_permutation(draws, 0, rng, std::span(twice).first(n));
+  std::vector<std::uint32_t> twice = random_permutation(n, rng);
+  twice.resize(2 * n);
   std::copy_n(twice.begin(), n, twice.begin() + static_cast<std::ptrdiff_t>(n));
   return twice;
 }
