@@ -121,8 +121,9 @@ INSTANTIATE_TEST_SUITE_P(Patterns, ProgressivePattern, ::testing::ValuesIn(progr
 // A pixel's estimate is the mean over its points, so it is unbiased when the points, pooled,
 // are uniform over the cube: jointly, not only axis by axis. Pooled over 131,072 pixels of 16
 // points, the counts in a 16x16 grid of (x, y) (16x16x16 of (x, y, t) in 3D) must pass a
-// chi-square bound (multi-jittered without its fine rotations fails it: 648 against 390). The regular lattice and semi-jitter's shrunken strata are not uniform by
-// design, so they are left out.
+// chi-square bound (multi-jittered without its fine rotations fails it: 648 against 390). The
+// regular lattice and semi-jitter's shrunken strata are not uniform by design, so they are
+// left out.
 std::vector<Variant> uniform_variants() {
   return variants_where([](const Variant& variant) {
     return variant.name != "regular" && variant.name != "semi-jittered";

@@ -2,6 +2,7 @@
 
 #include "core/vector_clones.h"
 #include "sampling/permutation.h"
+#include "sampling/slab_coordinates.h"
 #include "sampling/strata.h"
 
 namespace shutter {

@@ -1,7 +1,7 @@
 #include "sampling/n_rooks_pattern.h"
 
 #include "core/vector_clones.h"
-#include "sampling/permutation.h"
+#include "sampling/slab_coordinates.h"
 
 namespace shutter {
 

@@ -8,6 +8,7 @@
 
 #include "core/vector_clones.h"
 #include "sampling/permutation.h"
+#include "sampling/slab_coordinates.h"
 
 namespace shutter {
 

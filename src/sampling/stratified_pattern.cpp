@@ -6,7 +6,7 @@
 
 #include "core/vector_clones.h"
 #include "sampling/draw_fields.h"
-#include "sampling/permutation.h"
+#include "sampling/slab_coordinates.h"
 #include "sampling/strata.h"
 
 namespace shutter {
@@ -24,8 +24,8 @@ template <int dims, class CellStarts>
 SHUTTER_VECTOR_CLONES void place_in_cells(const CellStarts* starts, const std::uint64_t* draws,
                                           std::uint64_t span, const Strata& s,
                                           std::size_t count, SamplePoint* out) {
-  const double sx = std::ldexp(1.0 / s.nx, -unit_bits), sy = std::ldexp(1.0 / s.ny, -unit_bits),
-               st = std::ldexp(1.0 / s.nt, -unit_bits);
+  const double sx = slab_scale(s.nx, unit_bits), sy = slab_scale(s.ny, unit_bits),
+               st = slab_scale(s.nt, unit_bits);
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint64_t d = draws[i];
     out[i].x = slab_coordinate(starts[i].x + ((field(d, 0) * span) >> 20), sx);
