@@ -18,7 +18,8 @@ namespace shutter {
 // built on first use with fixed seeds and then shared by every pixel and thread, for the
 // object's lifetime. Building blocks the other callers of the same pool until done (once per
 // size per run). Every pixel asks, so asking again for the size asked last writes nothing
-// shared: no lock, no reference count, no cache line bouncing between the cores. Point is SamplePoint, or whatever form a pattern randomises fastest.
+// shared: no lock, no reference count, no cache line bouncing between the cores. Point is
+// SamplePoint, or whatever form a pattern randomises fastest.
 template <class Point>
 class PrecomputedSets {
  public:
