@@ -5,7 +5,10 @@ list(FILTER SHUTTER_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 
 add_library(shutter_lib STATIC ${SHUTTER_SOURCES})
 target_include_directories(shutter_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(shutter_lib PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# -Wno-psabi: GCC notes that a 64-byte vector passed by value changes the ABI without AVX-512;
+# sampling/point_lanes.h's vectors live only in inlined code, so no ABI is ever involved.
+target_compile_options(shutter_lib PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers
+                       -Wno-psabi)
 target_compile_definitions(shutter_lib PUBLIC
   SHUTTER_VERSION="${PROJECT_VERSION}"
   SHUTTER_FONT_DIR="/usr/share/fonts/truetype/dejavu")

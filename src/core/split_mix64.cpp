@@ -6,18 +6,31 @@ namespace shutter {
 
 namespace {
 
-// Output i of a sequence starting at `base`. Each output is independent of the others, so the
-// loop below vectorises; with AVX2 and, better, AVX-512's 64-bit multiply it does 4 or 8 at a
-// time. Integer arithmetic: every version gives the same bits.
+// Outputs 1..n of the sequences whose states start at bases[p] + offset, p < count, one after
+// another. Each output is independent of the others, so the inner loop vectorises; with AVX2
+// and, better, AVX-512's 64-bit multiply it does 4 or 8 at a time. Integer arithmetic: every
+// version gives the same bits.
 SHUTTER_VECTOR_CLONES
-void fill_from(std::uint64_t base, std::uint64_t* out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = mix64(base + (i + 1) * SplitMix64::gamma);
+void fill_from(const std::uint64_t* bases, std::uint64_t offset, std::size_t count,
+               std::size_t n, std::uint64_t* out) {
+  for (std::size_t p = 0; p < count; ++p) {
+    const std::uint64_t base = bases[p] + offset;
+    for (std::size_t i = 0; i < n; ++i) {
+      out[p * n + i] = mix64(base + (i + 1) * SplitMix64::gamma);
+    }
+  }
 }
 
 }  // namespace
 
+void SplitMix64::fill_each(std::span<const std::uint64_t> keys, std::size_t n,
+                           std::uint64_t* out) {
+  // A key's state, as the constructor sets it for stream 0.
+  fill_from(keys.data(), SplitMix64(0).state_, keys.size(), n, out);
+}
+
 void SplitMix64::fill(std::span<std::uint64_t> out) {
-  fill_from(state_, out.data(), out.size());
+  fill_from(&state_, 0, 1, out.size(), out.data());
   state_ += out.size() * gamma;
 }
 

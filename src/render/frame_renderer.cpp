@@ -76,11 +76,16 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
           keys[lane] = pixel_key(settings_.seed, frame, bx + lane % packet_side,
                                  by + lane / packet_side);
         }
+        // Lanes off the image get points too (the pattern is asked for the whole packet at
+        // once), but none are traced.
+        pattern_.generate_pixels(keys, {lane_points, packet_size * spp}, placed);
         for (int lane = 0; lane < packet_size; ++lane) {
           const int px = bx + lane % packet_side, py = by + lane / packet_side;
-          if (px >= width || py >= height) continue;
-          placed[lane] = pattern_.generate(keys[lane], {lane_points + lane * spp, spp});
-          tile_short += placed[lane] < spp;
+          if (px >= width || py >= height) {
+            placed[lane] = 0;
+          } else {
+            tile_short += placed[lane] < spp;
+          }
         }
         tile_pattern += Clock::now() - pattern_start;
         for (std::size_t k = 0; k < spp; ++k) {

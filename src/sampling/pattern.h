@@ -30,6 +30,18 @@ class Pattern {
   // Fills `out` with out.size() points and returns how many were placed: out.size() except
   // for patterns that can fail, which leave the rest of `out` untouched.
   virtual std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const = 0;
+
+  // The points of several pixels, exactly as generate() gives them: pixel p's n =
+  // out.size() / keys.size() points go to out[p·n, (p+1)·n) and their count to placed[p]. The
+  // renderer asks for a packet's pixels at once, so that the cheapest patterns pay their
+  // per-call costs (the set lookup, the strata) once per packet rather than once per pixel.
+  virtual void generate_pixels(std::span<const std::uint64_t> keys, std::span<SamplePoint> out,
+                               std::span<std::size_t> placed) const {
+    const std::size_t n = out.size() / keys.size();
+    for (std::size_t p = 0; p < keys.size(); ++p) {
+      placed[p] = generate(keys[p], out.subspan(p * n, n));
+    }
+  }
 };
 
 // The common case: a pattern whose name, dimension count and traits are fixed when it is made.

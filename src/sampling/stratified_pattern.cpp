@@ -6,6 +6,7 @@
 
 #include "core/vector_clones.h"
 #include "sampling/draw_fields.h"
+#include "sampling/point_lanes.h"
 #include "sampling/slab_coordinates.h"
 #include "sampling/strata.h"
 
@@ -20,20 +21,36 @@ namespace {
 // (i + f·2^-21)/n as before, and the regular lattice exactly (i + 1/2)/n.
 constexpr int unit_bits = 22;
 
-template <int dims, class CellStarts>
-SHUTTER_VECTOR_CLONES void place_in_cells(const CellStarts* starts, const std::uint64_t* draws,
+// The points of `pixels` pixels of `count` points each, from one draw per point. starts holds
+// each cell's x starts, then its y starts, then (3D) its t starts.
+template <int dims>
+SHUTTER_VECTOR_CLONES void place_in_cells(const std::uint64_t* starts, const std::uint64_t* draws,
                                           std::uint64_t span, const Strata& s,
-                                          std::size_t count, SamplePoint* out) {
+                                          std::size_t count, std::size_t pixels,
+                                          SamplePoint* out) {
   const double sx = slab_scale(s.nx, unit_bits), sy = slab_scale(s.ny, unit_bits),
                st = slab_scale(s.nt, unit_bits);
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::uint64_t d = draws[i];
-    out[i].x = slab_coordinate(starts[i].x + ((field(d, 0) * span) >> 20), sx);
-    out[i].y = slab_coordinate(starts[i].y + ((field(d, 1) * span) >> 20), sy);
-    if constexpr (dims == 3) {
-      out[i].t = slab_coordinate(starts[i].t + ((field(d, 2) * span) >> 20), st);
-    } else {
-      out[i].t = 0;
+  const std::uint64_t *x_starts = starts, *y_starts = starts + count,
+                      *t_starts = starts + 2 * count;
+  for (std::size_t p = 0; p < pixels; ++p, draws += count, out += count) {
+    std::size_t i = 0;
+    for (; i + 8 <= count; i += 8) {
+      const EightWords d = load_eight(draws + i);
+      const EightWords px = load_eight(x_starts + i) + ((eight_fields(d, 0) * span) >> 20);
+      const EightWords py = load_eight(y_starts + i) + ((eight_fields(d, 1) * span) >> 20);
+      EightDoubles t = {};
+      if constexpr (dims == 3) {
+        t = eight_coordinates(load_eight(t_starts + i) + ((eight_fields(d, 2) * span) >> 20),
+                              st);
+      }
+      store_eight(eight_coordinates(px, sx), eight_coordinates(py, sy), t, out + i);
+    }
+    for (; i < count; ++i) {
+      const std::uint64_t d = draws[i];
+      out[i].x = slab_coordinate(x_starts[i] + ((field(d, 0) * span) >> 20), sx);
+      out[i].y = slab_coordinate(y_starts[i] + ((field(d, 1) * span) >> 20), sy);
+      out[i].t =
+          dims == 3 ? slab_coordinate(t_starts[i] + ((field(d, 2) * span) >> 20), st) : 0;
     }
   }
 }
@@ -44,16 +61,17 @@ StratifiedPattern::StratifiedPattern(std::string name, int dims, double extent)
     : BasicPattern(std::move(name), dims, {.needs_count = true}),
       span_(static_cast<std::uint64_t>(std::llround(extent * 0x1.0p21))),
       starts_(1, [this](std::size_t n, std::uint64_t) {
-        // Cell i's jitter starts, in x fastest, then y, then t.
+        // Cell i's jitter starts (cells in x fastest, then y, then t): x, then y, then t.
         const Strata s = balanced_strata(n, dims_);
         const std::uint64_t offset = (std::uint64_t{1} << 21) - span_;
-        std::vector<CellStarts> starts;
-        starts.reserve(n);
+        std::vector<std::uint64_t> starts(static_cast<std::size_t>(dims_) * n);
+        std::size_t i = 0;
         for (std::uint64_t it = 0; it < s.nt; ++it) {
           for (std::uint64_t iy = 0; iy < s.ny; ++iy) {
-            for (std::uint64_t ix = 0; ix < s.nx; ++ix) {
-              starts.push_back({(ix << unit_bits) + offset, (iy << unit_bits) + offset,
-                                (it << unit_bits) + offset});
+            for (std::uint64_t ix = 0; ix < s.nx; ++ix, ++i) {
+              starts[i] = (ix << unit_bits) + offset;
+              starts[n + i] = (iy << unit_bits) + offset;
+              if (dims_ == 3) starts[2 * n + i] = (it << unit_bits) + offset;
             }
           }
         }
@@ -61,23 +79,31 @@ StratifiedPattern::StratifiedPattern(std::string name, int dims, double extent)
       }) {}
 
 std::size_t StratifiedPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
-  const std::size_t n = out.size();
+  std::size_t placed;
+  generate_pixels({&key, 1}, out, {&placed, 1});
+  return placed;
+}
+
+void StratifiedPattern::generate_pixels(std::span<const std::uint64_t> keys,
+                                        std::span<SamplePoint> out,
+                                        std::span<std::size_t> placed) const {
+  const std::size_t n = out.size() / keys.size();
   // One draw per point, its fields the places within the cell; the regular lattice draws none.
-  thread_local std::vector<std::uint64_t> draws;  // no allocation per pixel
-  draws.resize(n);
+  thread_local std::vector<std::uint64_t> draws;  // no allocation per call
+  draws.resize(out.size());
   if (span_ > 0) {
-    SplitMix64(key).fill(draws);
+    SplitMix64::fill_each(keys, n, draws.data());
   } else {
     std::fill(draws.begin(), draws.end(), 0);
   }
-  const CellStarts* const starts = starts_.get(n).front().data();
+  const std::uint64_t* const starts = starts_.get(n).front().data();
   const Strata s = balanced_strata(n, dims_);
   if (dims_ == 3) {
-    place_in_cells<3>(starts, draws.data(), span_, s, n, out.data());
+    place_in_cells<3>(starts, draws.data(), span_, s, n, keys.size(), out.data());
   } else {
-    place_in_cells<2>(starts, draws.data(), span_, s, n, out.data());
+    place_in_cells<2>(starts, draws.data(), span_, s, n, keys.size(), out.data());
   }
-  return n;
+  std::fill(placed.begin(), placed.end(), n);
 }
 
 }  // namespace shutter

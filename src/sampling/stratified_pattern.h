@@ -20,14 +20,13 @@ class StratifiedPattern final : public BasicPattern {
  public:
   StratifiedPattern(std::string name, int dims, double extent);
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
+  void generate_pixels(std::span<const std::uint64_t> keys, std::span<SamplePoint> out,
+                       std::span<std::size_t> placed) const override;
 
  private:
-  // Where each cell's jitter starts, per axis, in units of 2^-22 of a cell (the .cpp says why).
-  struct CellStarts {
-    std::uint64_t x, y, t;
-  };
-  std::uint64_t span_;  // half the jitter's width, in those units: extent·2^21
-  PrecomputedSets<CellStarts> starts_;  // one set per n
+  std::uint64_t span_;  // half the jitter's width, in 2^-22 of a cell (the .cpp says why)
+  // Per n, where each cell's jitter starts in those units: every x, then every y, then t.
+  PrecomputedSets<std::uint64_t> starts_;
 };
 
 }  // namespace shutter
