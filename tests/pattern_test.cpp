@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -82,6 +83,24 @@ TEST_P(EveryPattern, SameKeyGivesSamePointsAndOtherPixelsDiffer) {
       EXPECT_EQ(same, a.size());
     } else {
       EXPECT_EQ(same, 0u);
+    }
+  }
+}
+
+// The renderer asks for a packet of pixels at once; every pixel must get exactly the points it
+// gets alone, whatever n (tails shorter than a vector included).
+TEST_P(EveryPattern, PixelsAtOnceGetThePointsTheyGetAlone) {
+  std::vector<std::uint64_t> keys;
+  for (int lane = 0; lane < 16; ++lane) keys.push_back(pixel_key(5, 3, 40 + lane % 4, lane / 4));
+  for (std::size_t n : {1u, 7u, 16u, 27u}) {
+    std::vector<SamplePoint> together(keys.size() * n);
+    std::vector<std::size_t> placed(keys.size());
+    pattern->generate_pixels(keys, together, placed);
+    for (std::size_t p = 0; p < keys.size(); ++p) {
+      std::vector<SamplePoint> alone(n);
+      ASSERT_EQ(placed[p], pattern->generate(keys[p], alone)) << "n " << n << " pixel " << p;
+      EXPECT_TRUE(std::equal(alone.begin(), alone.end(), together.begin() + p * n))
+          << "n " << n << " pixel " << p;
     }
   }
 }
