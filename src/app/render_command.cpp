@@ -14,6 +14,7 @@
 #include "app/video_options.h"
 #include "core/error.h"
 #include "io/frame_pattern.h"
+#include "io/background_sink.h"
 #include "io/make_sink.h"
 #include "io/whole_file.h"
 #include "render/embree_device.h"
@@ -153,11 +154,11 @@ void run_render(const RenderOptions& o) {
                        ": give a pattern such as map_%04d.png for more than one frame");
     }
   }
-  auto sink = make_sink(o.output, {.width = settings.width,
-                                   .height = settings.height,
-                                   .fps = scene.animation.fps,
-                                   .crf = o.video.crf,
-                                   .preset = o.video.preset});
+  auto sink = std::make_unique<BackgroundSink>(make_sink(o.output, {.width = settings.width,
+                                                                    .height = settings.height,
+                                                                    .fps = scene.animation.fps,
+                                                                    .crf = o.video.crf,
+                                                                    .preset = o.video.preset}));
 
   nlohmann::json frame_stats = nlohmann::json::array();
   ProgressLine progress(o.quiet, static_cast<std::int64_t>(frames.size()));
