@@ -17,11 +17,12 @@ struct VideoSettings {
   int height = 0;
   double fps = 24;
   int crf = 18;  // H.264 constant rate factor: 0 best, 51 worst
-  // x264's speed against compression. A render shares the cores with the encoder, and
-  // "veryfast" (no trellis, one reference frame) spends about 12 ms of CPU less per 640x360
-  // frame than "medium", x264's own default, roughly a third of its cost, for 0.3-1 dB of
-  // PSNR at CRF 18 on the wagon wheel and files of about the same size.
-  std::string preset = "veryfast";
+  // x264's speed against compression. A render shares the cores with the encoder, and at CRF
+  // 18 "ultrafast" costs 2.2-2.5 ms of CPU per distinct 640x360 wheel frame where "veryfast"
+  // costs 5.8-6.1, and keeps closer to the frames (43.1 dB against 39.4, and less added
+  // flicker: no adaptive quantisation trades fidelity for perceived detail); its files are
+  // about 1.7 times larger.
+  std::string preset = "ultrafast";
 };
 
 // Encodes frames with libavcodec and muxes them with libavformat under a temporary name; the
