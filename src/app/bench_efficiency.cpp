@@ -1,9 +1,11 @@
 #include <tbb/global_control.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "app/bench_modes.h"
@@ -63,15 +65,29 @@ Throughput measure(const SceneGeometry& geometry, const Pattern& pattern,
   return t;
 }
 
-// Seconds per frame to encode `frames` frames into `path`.
-double encode_seconds(const std::string& path, const Image& frame, int frames, double fps) {
-  auto sink = make_sink(path, {.width = frame.width(), .height = frame.height(), .fps = fps});
-  const auto start = std::chrono::steady_clock::now();
-  for (int f = 0; f < frames; ++f) sink->write(f, frame);
-  sink->finish();
-  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-  std::filesystem::remove(path);
-  return took.count() / frames;
+// CPU seconds per frame to encode `frames` into `path`, from opening the encoder to writing
+// the trailer, on every thread the encoder runs (nothing else runs meanwhile): what encoding
+// takes from the cores a render shares with it.
+double encode_cpu_seconds(const std::string& path, const std::vector<Image>& frames, double fps) {
+  auto cpu_now = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  };
+  // The least of three runs: on a shared machine noise only ever adds time.
+  double least = std::numeric_limits<double>::infinity();
+  for (int run = 0; run < 3; ++run) {
+    const double start = cpu_now();
+    auto sink = make_sink(path, {.width = frames[0].width(), .height = frames[0].height(),
+                                 .fps = fps});
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      sink->write(static_cast<std::int64_t>(f), frames[f]);
+    }
+    sink->finish();
+    least = std::min(least, cpu_now() - start);
+    std::filesystem::remove(path);
+  }
+  return least / static_cast<double>(frames.size());
 }
 
 }  // namespace
@@ -84,8 +100,8 @@ void run_efficiency_bench(const BenchOptions& o) {
   std::filesystem::create_directories(o.cache);
   std::ostringstream out;
   char line[512];
-  out << "# shutter bench --efficiency: wagon wheel, frames 40-49, 16 jittered samples per "
-         "pixel, 360-degree shutter\n\n";
+  out << "# shutter bench --efficiency: wagon wheel, frames 40-49 (encoding: 40-63), 16 "
+         "jittered samples per pixel, 360-degree shutter\n\n";
   // Memory first, before anything else has raised the peak: a 1280x720 render streaming to
   // H.264, peak resident memory after 10, 50 and 100 frames. (libx264 holds up to about 40
   // frames for its lookahead, so the peak settles after those.)
@@ -111,15 +127,21 @@ void run_efficiency_bench(const BenchOptions& o) {
   }
   std::filesystem::remove(video);
   out << "| resolution | threads | renderer M samples/s | bare rtcIntersect16 M rays/s | "
-         "efficiency | s/frame | build | pattern | trace+filter | encode H.264 | encode FFV1 |\n"
+         "efficiency | s/frame | build | pattern | trace+filter | encode H.264 (CPU) | encode FFV1 "
+         "(CPU) |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|\n";
   double one_thread[2] = {};
   for (auto [width, height] : {std::pair{1280, 720}, std::pair{640, 360}}) {
     const RenderSettings settings{.width = width, .height = height, .samples_per_pixel = 16,
                                   .seed = o.seed, .shutter = Shutter::from_angle(360)};
-    const Image sample_frame = FrameRenderer(geometry, *jittered, BoxFilter(), settings).render(40);
-    const double h264 = encode_seconds(o.cache + "/efficiency.mp4", sample_frame, 10, 24);
-    const double ffv1 = encode_seconds(o.cache + "/efficiency.mkv", sample_frame, 10, 24);
+    // A second of the animation: real, distinct frames (identical ones cost an encoder
+    // almost nothing after the first), with the encoder's start and flush spread over them.
+    std::vector<Image> second;
+    const FrameRenderer frame_renderer(geometry, *jittered, box, settings);
+    for (std::int64_t f = 40; f < 64; ++f) second.push_back(frame_renderer.render(f));
+    const double h264 = encode_cpu_seconds(o.cache + "/efficiency.mp4", second, 24);
+    const double ffv1 = encode_cpu_seconds(o.cache + "/efficiency.mkv", second, 24);
+    second.clear();
     for (int threads : {1, 2}) {
       const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
       const Throughput t = measure(geometry, *jittered, settings, 40, 10, threads);
@@ -135,10 +157,11 @@ void run_efficiency_bench(const BenchOptions& o) {
       out << line;
       if (threads == 2) {
         std::snprintf(line, sizeof line,
-                      "|  | 2 vs 1 | %.2fx | | | | build+pattern+H.264 encode: %.1f%% of a "
-                      "frame |\n",
+                      "|  | 2 vs 1 | %.2fx | | | | build+pattern+H.264 encode: %.1f%% of "
+                      "the frame's machine time |\n",
                       t.renderer_samples_per_second / one_thread[width == 640],
-                      100 * (t.build_seconds + t.pattern_seconds + h264) / t.frame_seconds);
+                      100 * (t.build_seconds + t.pattern_seconds + h264 / threads) /
+                          t.frame_seconds);
         out << line;
       }
     }
