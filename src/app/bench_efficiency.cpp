@@ -103,8 +103,8 @@ void run_efficiency_bench(const BenchOptions& o) {
   out << "# shutter bench --efficiency: wagon wheel, frames 40-49 (encoding: 40-63), 16 "
          "jittered samples per pixel, 360-degree shutter\n\n";
   // Memory first, before anything else has raised the peak: a 1280x720 render streaming to
-  // H.264, peak resident memory after 10, 50 and 100 frames. (libx264 holds up to about 40
-  // frames for its lookahead, so the peak settles after those.)
+  // H.264, peak resident memory after 10, 50 and 100 frames. (At presets with a lookahead
+  // libx264 holds up to about 40 frames, so the peak settles after those.)
   const RenderSettings streaming{.width = 1280, .height = 720, .samples_per_pixel = 16,
                                  .seed = o.seed, .shutter = Shutter::from_angle(360)};
   const BoxFilter box;
