@@ -65,6 +65,17 @@ Matrix make_matrix(bool full) {
                          .adaptive = {.refiner = Refiner::progressive, .max_spp = most},
                          .parameter = most});
   }
+  // Small budgets: the refiner started from fewer initial points, to few points at most.
+  for (int initial : {1, 2}) {
+    for (int most = 4; full && most <= 32; most *= 2) {
+      m.methods.push_back({.label = "adaptive-progressive-sobol-from-" + std::to_string(initial),
+                           .integrator = "adaptive",
+                           .pattern = {.name = "sobol", .dims = 3},
+                           .adaptive = {.refiner = Refiner::progressive, .initial_spp = initial,
+                                        .max_spp = most},
+                           .parameter = most});
+    }
+  }
   for (int level = full ? 0 : 1; level <= (full ? 4 : 3); ++level) {
     m.methods.push_back({.label = "adaptive-corners",
                          .integrator = "adaptive",
@@ -79,7 +90,7 @@ void run_matrix(const BenchOptions& o, int threads) {
   std::ostringstream csv;
   csv << "scene,reference,method,integrator,pattern,padded,parameter,spp_mean,shutter_angle,"
          "width,height,frames,threads,wall_seconds,cpu_seconds,samples,samples_per_second,"
-         "rmse,psnr,flicker\n";
+         "rmse,psnr,flicker,warmup_seconds\n";
   const double angle = m.shutter_angle;
   for (const auto& [name, frame_list] : m.scenes) {
     const RenderSettings settings{
@@ -95,12 +106,13 @@ void run_matrix(const BenchOptions& o, int threads) {
       std::snprintf(
           row, sizeof row,
           "%s,%s,%s,%s,%s,%d,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
-          "%.6g\n",
+          "%.6g,%.6f\n",
           name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
           method.integrator.c_str(), method.pattern.name.c_str(), method.pattern.padded ? 1 : 0,
           method.parameter, r.samples / pixels, angle, m.width, m.height, frame_list.size(),
           threads, r.wall_seconds, r.cpu_seconds, static_cast<unsigned long long>(r.samples),
-          r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr, r.flicker);
+          r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr, r.flicker,
+          r.warmup_seconds);
       csv << row;
       if (!o.quiet) {
         std::fprintf(stderr, "%-13s %4g° %-27s %5d  %8.4f s  rmse %.5f\n", name.c_str(), angle,

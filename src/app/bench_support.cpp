@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "analysis/image_metrics.h"
 #include "core/error.h"
@@ -96,18 +97,30 @@ BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
   const auto integrator = make_integrator(method, geometry, *pattern, box, scene.settings);
   SequenceError error;
   BenchResult r;
-  const double cpu_start = process_cpu_seconds();
-  double wall = 0;
-  for (std::size_t i = 0; i < scene.frames.size(); ++i) {
-    FrameStats stats;
-    const auto start = std::chrono::steady_clock::now();
-    const Image frame = integrator->render(scene.frames[i], &stats);
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.samples += stats.samples;
-    error.add(frame, scene.reference[i]);
+  const auto warmup_start = std::chrono::steady_clock::now();
+  integrator->render(scene.frames.front());
+  r.warmup_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - warmup_start).count();
+  // Timed twice, keeping the faster pass: on a shared machine noise only ever adds time.
+  r.wall_seconds = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    const double cpu_start = process_cpu_seconds();
+    double wall = 0;
+    for (std::size_t i = 0; i < scene.frames.size(); ++i) {
+      FrameStats stats;
+      const auto start = std::chrono::steady_clock::now();
+      const Image frame = integrator->render(scene.frames[i], &stats);
+      wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (pass == 0) {
+        r.samples += stats.samples;
+        error.add(frame, scene.reference[i]);
+      }
+    }
+    if (wall < r.wall_seconds) {
+      r.wall_seconds = wall;
+      r.cpu_seconds = process_cpu_seconds() - cpu_start;
+    }
   }
-  r.cpu_seconds = process_cpu_seconds() - cpu_start;
-  r.wall_seconds = wall;
   r.rmse = error.overall().rmse;
   r.psnr = error.overall().psnr;
   r.flicker = error.flicker();

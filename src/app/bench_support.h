@@ -44,12 +44,17 @@ BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& na
                             const std::string& cache_dir);
 
 struct BenchResult {
-  double wall_seconds = 0, cpu_seconds = 0;
+  double wall_seconds = 0, cpu_seconds = 0;  // the timed frames
+  double warmup_seconds = 0;                  // the untimed frame before them
   std::uint64_t samples = 0;
   double rmse = 0, psnr = 0, flicker = 0;
 };
 
-// Renders the scene's frames with the method (no output written) and measures it.
+// Renders the scene's frames with the method (no output written) and measures it. One
+// untimed frame comes first: it builds what a method makes once per run (precomputed point
+// pools, the adaptive refiner's buffers), which an animation spreads over all its frames, so
+// that the timed frames are what each frame of a long render costs. The frames are timed
+// twice and the faster pass kept.
 BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
                              const SceneGeometry& geometry);
 
