@@ -37,6 +37,7 @@ class Pattern {
   // per-call costs (the set lookup, the strata) once per packet rather than once per pixel.
   virtual void generate_pixels(std::span<const std::uint64_t> keys, std::span<SamplePoint> out,
                                std::span<std::size_t> placed) const {
+    if (keys.empty()) return;
     const std::size_t n = out.size() / keys.size();
     for (std::size_t p = 0; p < keys.size(); ++p) {
       placed[p] = generate(keys[p], out.subspan(p * n, n));

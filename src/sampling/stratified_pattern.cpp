@@ -87,6 +87,7 @@ std::size_t StratifiedPattern::generate(std::uint64_t key, std::span<SamplePoint
 void StratifiedPattern::generate_pixels(std::span<const std::uint64_t> keys,
                                         std::span<SamplePoint> out,
                                         std::span<std::size_t> placed) const {
+  if (keys.empty()) return;
   const std::size_t n = out.size() / keys.size();
   // One draw per point, its fields the places within the cell; the regular lattice draws none.
   thread_local std::vector<std::uint64_t> draws;  // no allocation per call
