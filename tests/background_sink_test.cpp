@@ -50,7 +50,11 @@ TEST(BackgroundSink, EveryFrameArrivesInOrderAndLosslessly) {
     BackgroundSink sink(make_sink(path, {.width = 40, .height = 24, .fps = 24}));
     for (int f = 0; f < 12; ++f) {
       frames.push_back(numbered_frame(f, 40, 24));
-      sink.write(f, frames.back());
+      if (f % 2) {
+        sink.take(f, numbered_frame(f, 40, 24));  // handed over, not copied
+      } else {
+        sink.write(f, frames.back());
+      }
     }
     sink.finish();
   }

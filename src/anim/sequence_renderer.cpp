@@ -15,9 +15,9 @@ SequenceResult render_sequence(const FrameIntegrator& renderer,
       return result;
     }
     FrameRecord record{.frame = frames[i], .index = static_cast<std::int64_t>(i)};
-    const Image image = renderer.render(frames[i], &record.render);
+    Image image = renderer.render(frames[i], &record.render);
     const auto start = std::chrono::steady_clock::now();
-    sink.write(frames[i], image);
+    sink.take(frames[i], std::move(image));
     record.write_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++result.frames_written;

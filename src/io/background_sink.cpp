@@ -42,12 +42,13 @@ void BackgroundSink::drain(std::unique_lock<std::mutex>& lock) {
   if (error_) std::rethrow_exception(error_);
 }
 
-void BackgroundSink::write(std::int64_t frame, const Image& image) {
-  Pending copy{frame, image};  // outside the lock: the worker need not wait for it
+void BackgroundSink::write(std::int64_t frame, const Image& image) { take(frame, image); }
+
+void BackgroundSink::take(std::int64_t frame, Image image) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return !next_ || error_; });
   if (error_) std::rethrow_exception(error_);
-  next_ = std::move(copy);
+  next_.emplace(Pending{frame, std::move(image)});
   changed_.notify_all();
 }
 

@@ -12,9 +12,9 @@
 namespace shutter {
 
 // Writes frames to another sink on a thread of its own, so that encoding a frame overlaps
-// rendering the next instead of leaving the render's cores idle while it runs. write() copies
-// the frame and returns at once unless the previous frame is still waiting (then it waits: at
-// most two frames are held, the one being written and the one next in line). An error of the
+// rendering the next instead of leaving the render's cores idle while it runs. take() keeps the
+// frame (write() keeps a copy) and returns at once unless the previous frame is still waiting
+// (then it waits: at most two frames are held, the one being written and the one next in line). An error of the
 // inner sink is thrown by the next write() or by finish(). Destroyed before finish(), it
 // completes the frames it holds and leaves the inner sink unfinished, which writes nothing
 // half-done.
@@ -24,6 +24,7 @@ class BackgroundSink final : public FrameSink {
   ~BackgroundSink() override;
 
   void write(std::int64_t frame, const Image& image) override;
+  void take(std::int64_t frame, Image image) override;
   void finish() override;
 
  private:

@@ -13,6 +13,9 @@ class FrameSink {
  public:
   virtual ~FrameSink() = default;
   virtual void write(std::int64_t frame, const Image& image) = 0;
+  // The same for a frame the caller no longer needs: a sink that keeps frames a while
+  // (BackgroundSink) takes it without copying it.
+  virtual void take(std::int64_t frame, Image image) { write(frame, image); }
   virtual void finish() = 0;
 };
 
