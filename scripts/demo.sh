@@ -37,13 +37,17 @@ labels=(--label "instantaneous shutter, 1 spp"
         --label "360 deg box shutter, 16 joint jittered (x,y,t)"
         --label "tent shutter over 2 frames, 16 joint jittered")
 
+# The videos people download: encoded after the renders, with no render to share the cores
+# with, so at x264's veryfast (files about half the size of the default ultrafast's).
+small=(--x264-preset veryfast)
 render_four_ways "$scene" ""
-"$shutter" encode "$work/instantaneous.mkv" --crf 20 -o videos/wagon_wheel_strobing.mp4
-"$shutter" encode "$work/jittered.mkv" --crf 20 -o videos/wagon_wheel_motion_blur.mp4
-"$shutter" montage "$work/instantaneous.mkv" "$work/jittered.mkv" --crf 20 \
+"$shutter" encode "$work/instantaneous.mkv" --crf 20 "${small[@]}" \
+  -o videos/wagon_wheel_strobing.mp4
+"$shutter" encode "$work/jittered.mkv" --crf 20 "${small[@]}" -o videos/wagon_wheel_motion_blur.mp4
+"$shutter" montage "$work/instantaneous.mkv" "$work/jittered.mkv" --crf 20 "${small[@]}" \
   -o videos/wagon_wheel_side_by_side.mp4
 "$shutter" montage "$work/instantaneous.mkv" "$work/regular.mkv" "$work/jittered.mkv" \
-  "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 "${labels[@]}" \
+  "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 "${labels[@]}" "${small[@]}" \
   -o videos/wagon_wheel_demo.mp4
 
 for method in instantaneous regular jittered tent; do
@@ -60,7 +64,7 @@ fence=scenes/picket_fence.toml
 render_four_ways "$fence" fence_
 "$shutter" montage "$work/fence_instantaneous.mkv" "$work/fence_regular.mkv" \
   "$work/fence_jittered.mkv" "$work/fence_tent.mkv" --columns 2 "${labels[@]}" --crf 24 \
-  -o videos/picket_fence_demo.mp4
+  "${small[@]}" -o videos/picket_fence_demo.mp4
 for method in instantaneous regular jittered tent; do
   "$shutter" analyze fence "$work/fence_$method.mkv" --window 160,176,320,216 --period 12 \
     --csv "videos/picket_fence_$method.csv" | tail -1 | sed "s/^/$method: /"
