@@ -29,7 +29,7 @@ Image numbered_frame(int frame, int width, int height) {
 // Records what reaches it, and fails on one frame.
 class RecordingSink final : public FrameSink {
  public:
-  explicit RecordingSink(std::vector<std::int64_t>& written, std::int64_t failing = -1)
+  RecordingSink(std::vector<std::int64_t>& written, std::int64_t failing)
       : written_(written), failing_(failing) {}
   void write(std::int64_t frame, const Image&) override {
     if (frame == failing_) throw std::runtime_error("frame " + std::to_string(frame) + " failed");

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "app/bench_modes.h"
+#include "app/bench_support.h"
 #include "io/make_sink.h"
 #include "io/whole_file.h"
 #include "render/bare_trace_loop.h"
@@ -69,22 +69,17 @@ Throughput measure(const SceneGeometry& geometry, const Pattern& pattern,
 // the trailer, on every thread the encoder runs (nothing else runs meanwhile): what encoding
 // takes from the cores a render shares with it.
 double encode_cpu_seconds(const std::string& path, const std::vector<Image>& frames, double fps) {
-  auto cpu_now = [] {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-  };
   // The least of three runs: on a shared machine noise only ever adds time.
   double least = std::numeric_limits<double>::infinity();
   for (int run = 0; run < 3; ++run) {
-    const double start = cpu_now();
+    const double start = process_cpu_seconds();
     auto sink = make_sink(path, {.width = frames[0].width(), .height = frames[0].height(),
                                  .fps = fps});
     for (std::size_t f = 0; f < frames.size(); ++f) {
       sink->write(static_cast<std::int64_t>(f), frames[f]);
     }
     sink->finish();
-    least = std::min(least, cpu_now() - start);
+    least = std::min(least, process_cpu_seconds() - start);
     std::filesystem::remove(path);
   }
   return least / static_cast<double>(frames.size());
@@ -141,7 +136,7 @@ void run_efficiency_bench(const BenchOptions& o) {
     for (std::int64_t f = 40; f < 64; ++f) second.push_back(frame_renderer.render(f));
     const double h264 = encode_cpu_seconds(o.cache + "/efficiency.mp4", second, 24);
     const double ffv1 = encode_cpu_seconds(o.cache + "/efficiency.mkv", second, 24);
-    second.clear();
+    second.clear();  // not held through the throughput runs below
     for (int threads : {1, 2}) {
       const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
       const Throughput t = measure(geometry, *jittered, settings, 40, 10, threads);

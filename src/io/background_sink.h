@@ -14,10 +14,10 @@ namespace shutter {
 // Writes frames to another sink on a thread of its own, so that encoding a frame overlaps
 // rendering the next instead of leaving the render's cores idle while it runs. take() keeps the
 // frame (write() keeps a copy) and returns at once unless the previous frame is still waiting
-// (then it waits: at most two frames are held, the one being written and the one next in line). An error of the
-// inner sink is thrown by the next write() or by finish(). Destroyed before finish(), it
-// completes the frames it holds and leaves the inner sink unfinished, which writes nothing
-// half-done.
+// (then it waits: at most two frames are held, the one being written and the one next in
+// line). An error of the inner sink is thrown by the next take(), write() or finish().
+// Destroyed before finish(), it completes the frames it holds and leaves the inner sink
+// unfinished, which writes nothing half-done.
 class BackgroundSink final : public FrameSink {
  public:
   explicit BackgroundSink(std::unique_ptr<FrameSink> inner);
