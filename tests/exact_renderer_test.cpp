@@ -44,19 +44,44 @@ double sum_of(const Image& image) {
   return s;
 }
 
+double wheel_area(const WheelDesc& w) {
+  return std::numbers::pi * w.hub_radius * w.hub_radius +
+         std::numbers::pi * (w.radius * w.radius - w.rim_inner_radius() * w.rim_inner_radius()) +
+         w.spokes * w.spoke_width * (w.spoke_outer_x() - w.hub_radius);
+}
+
 // Every pixel is the fraction of its square that the wheel covers, so summed over the image
 // and scaled by a pixel's world area they give the wheel's area: hub + rim + spoke rectangles.
+// Wide spokes reach their outer corners well beyond spoke_outer_x, the distance along their
+// axis: the pixels out there must still see them.
 TEST(ExactRenderer, PixelAreasSumToTheWheelsArea) {
-  const Scene scene = testing::wheel_scene(0.8, 160, 90);
-  const WheelDesc& w = scene.wheels[0];
-  const double pixel = 2.4 / 90;
-  const double analytic =
-      std::numbers::pi * w.hub_radius * w.hub_radius +
-      std::numbers::pi * (w.radius * w.radius - w.rim_inner_radius() * w.rim_inner_radius()) +
-      w.spokes * w.spoke_width * (w.spoke_outer_x() - w.hub_radius);
-  for (std::int64_t frame : {0, 3}) {
-    EXPECT_NEAR(sum_of(exact(scene, 0, frame)) * pixel * pixel, analytic, 1e-6) << frame;
+  struct Spokes {
+    int count;
+    double width, hub_radius;
+  };
+  for (const Spokes s : {Spokes{8, 0.08, 0.15}, Spokes{1, 1.0, 0.01}, Spokes{3, 0.987, 0.3}}) {
+    Scene scene = testing::wheel_scene(0.8, 160, 90);
+    WheelDesc& w = scene.wheels[0];
+    w.spokes = s.count;
+    w.spoke_width = s.width;
+    w.hub_radius = s.hub_radius;
+    const double pixel = 2.4 / 90;
+    for (std::int64_t frame : {0, 3}) {
+      EXPECT_NEAR(sum_of(exact(scene, 0, frame)) * pixel * pixel, wheel_area(w), 1e-6)
+          << s.count << " spokes " << s.width << " wide, frame " << frame;
+    }
   }
+}
+
+// The same wide spokes, turning under an open shutter, against many samples of each pixel.
+TEST(ExactRenderer, WideSpokesAgreeWithManySamples) {
+  Scene scene = testing::wheel_scene(1.1, 64, 36);
+  WheelDesc& w = scene.wheels[0];
+  w.spokes = 3;
+  w.spoke_width = 0.987;
+  w.hub_radius = 0.3;
+  const FrameError e = frame_error(exact(scene, 360, 2), sampled(scene, 360, 1024, 2));
+  EXPECT_LT(e.rmse, 0.006);
 }
 
 TEST(ExactRenderer, InstantaneousExactIsTheAreaAtThatInstant) {

@@ -223,7 +223,9 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
         const double dx = px + 0.5 - centre.x, dy = centre.y - (py + 0.5);  // y up, as in the world
         const double rho = std::hypot(dx, dy),
                      reach = radius_ * std::numbers::sqrt2 + camera_motion;
-        if (rho - reach > w.spoke_outer_x() * s || rho + reach < w.hub_radius * s) continue;
+        // A spoke's farthest points are its outer corners, on the rim's inner circle: for a
+        // wide spoke well beyond spoke_outer_x, its distance along the axis.
+        if (rho - reach > w.rim_inner_radius() * s || rho + reach < w.hub_radius * s) continue;
         const double pixel_angle = std::atan2(dy, dx);
         const double nearest = std::max(rho - reach, 0.5 * w.spoke_width * s);
         const double window =
