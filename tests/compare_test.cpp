@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "analysis/image_metrics.h"
 #include "io/image_file.h"
@@ -52,6 +53,47 @@ TEST(Metrics, FlickerIsZeroAgainstItselfAndSeesChangesTheReferenceDoesNotMake) {
   EXPECT_EQ(same.overall().rmse, 0);
   // Only the red channel changes: RMS over the three channels is 0.1 / sqrt(3).
   EXPECT_NEAR(steady.flicker(), 0.1 / std::sqrt(3.0), 1e-6);
+}
+
+TEST(Metrics, NonFinitePixelsAreCountedPerInputAndLeaveNoErrorToPass) {
+  Image a = ramp(8, 4, 0), b = ramp(8, 4, 0);
+  a.at(1, 1).g = std::numeric_limits<float>::quiet_NaN();
+  a.at(2, 3).r = std::numeric_limits<float>::infinity();
+  b.at(5, 0).b = -std::numeric_limits<float>::infinity();
+  const FrameError e = frame_error(a, b);
+  EXPECT_EQ(e.nonfinite_a, 2u);
+  EXPECT_EQ(e.nonfinite_b, 1u);
+  EXPECT_FALSE(e.finite());
+  EXPECT_FALSE(e.rmse <= 1.0) << e.rmse;  // NaN: no threshold passes
+  EXPECT_TRUE(std::isnan(e.psnr)) << e.psnr;
+  SequenceError sequence;
+  sequence.add(a, b);
+  sequence.add(b, b);
+  EXPECT_EQ(sequence.overall().nonfinite_a, 3u);
+  EXPECT_EQ(sequence.overall().nonfinite_b, 2u);
+  EXPECT_FALSE(sequence.overall().finite());
+}
+
+// An all-NaN frame against a good one: exit 3 with or without --max-rmse, counted in the table
+// and in JSON, where its RMSE is null and its count says why.
+TEST(Compare, ANonFinitePixelInEitherInputFailsTheComparison) {
+  testing::TempDir dir;
+  Image nan(16, 8);
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 16; ++x) nan.at(x, y).r = std::numeric_limits<float>::quiet_NaN();
+  }
+  write_image(dir / "good.exr", ramp(16, 8, 0));
+  write_image(dir / "nan.exr", nan);
+  for (const std::string& gate : {"", " --max-rmse 1"}) {
+    auto r = testing::run_shutter("compare " + (dir / "nan.exr") + " " + (dir / "good.exr") + gate);
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find("has 128 and"), std::string::npos) << r.output;
+    r = testing::run_shutter("compare " + (dir / "good.exr") + " " + (dir / "nan.exr") + gate +
+                             " --json");
+    EXPECT_EQ(r.status, 3) << r.output;
+    EXPECT_NE(r.output.find("\"nonfinite_b\": 128"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("\"rmse\": null"), std::string::npos) << r.output;
+  }
 }
 
 TEST(Compare, CommandReportsTablesJsonAndGatesOnMaxRmse) {

@@ -1,7 +1,9 @@
 #include "analysis/image_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 
 namespace shutter {
@@ -22,9 +24,17 @@ std::size_t channel_count(const Image& image) {
 
 const float* channels(const Image& image) { return &image.data()->r; }
 
+std::uint64_t nonfinite_pixels(const Image& image) {
+  const std::span<const Color> pixels(image.data(), channel_count(image) / 3);
+  return static_cast<std::uint64_t>(std::ranges::count_if(pixels, [](const Color& c) {
+    return !(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+  }));
+}
+
 }  // namespace
 
 double psnr_of(double mse) {
+  if (std::isnan(mse)) return mse;
   return mse > 0 ? 10 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
 }
 
@@ -44,6 +54,8 @@ FrameError frame_error(const Image& a, const Image& b) {
   e.rmse = std::sqrt(e.mse);
   e.psnr = psnr_of(e.mse);
   e.relmse = n ? relative / n : 0;
+  e.nonfinite_a = nonfinite_pixels(a);
+  e.nonfinite_b = nonfinite_pixels(b);
   return e;
 }
 
@@ -52,6 +64,8 @@ FrameError SequenceError::add(const Image& a, const Image& b) {
   ++frames_;
   mse_sum_ += e.mse;
   relmse_sum_ += e.relmse;
+  nonfinite_a_ += e.nonfinite_a;
+  nonfinite_b_ += e.nonfinite_b;
   if (previous_a_) {
     const float* pa = channels(a);
     const float* pb = channels(b);
@@ -78,6 +92,8 @@ FrameError SequenceError::overall() const {
   e.rmse = std::sqrt(e.mse);
   e.psnr = psnr_of(e.mse);
   e.relmse = relmse_sum_ / frames_;
+  e.nonfinite_a = nonfinite_a_;
+  e.nonfinite_b = nonfinite_b_;
   return e;
 }
 
