@@ -9,12 +9,13 @@ shutter=build/release/src/shutter
 staging=$(mktemp -d)
 trap 'rm -rf "$staging"' EXIT
 
-while read -r name scene frames spp angle _; do
+# Each case's render arguments are the words after its fourth column, as the test reads them.
+while read -r name _rmse _fraction _exact arguments; do
   [[ -z "$name" || "$name" == \#* ]] && continue
   if [[ $# -gt 0 && ! " $* " =~ " $name " ]]; then continue; fi
   mkdir -p "$staging/$name"
-  "$shutter" render "scenes/$scene.toml" --resolution 96x54 --frames "$frames" --spp "$spp" \
-    --shutter-angle "$angle" --pattern jittered --seed 1 -q -o "$staging/$name/frame_%04d.exr"
+  # shellcheck disable=SC2086 # the arguments are words
+  "$shutter" render $arguments -q -o "$staging/$name/frame_%04d.exr"
   golden="tests/golden/$name"
   if [[ -d "$golden" ]]; then
     echo "== $name: new frames against the old goldens"

@@ -1,5 +1,6 @@
 #include "golden_cases.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -8,12 +9,25 @@
 
 namespace shutter::testing {
 
-std::string GoldenCase::render_arguments() const {
-  std::ostringstream args;
-  args << "render " << source_path("scenes/" + scene + ".toml") << " --resolution " << width << "x" << height
-       << " --frames " << frames << " --spp " << spp << " --shutter-angle " << shutter_angle
-       << " --pattern jittered --seed " << seed << " -q";
-  return args.str();
+const std::string& GoldenCase::option(const std::string& option) const {
+  const auto it = std::find(arguments.begin(), arguments.end(), option);
+  if (it == arguments.end() || it + 1 == arguments.end()) {
+    throw std::runtime_error("golden case " + name + " gives no " + option);
+  }
+  return *(it + 1);
+}
+
+std::int64_t GoldenCase::first_frame() const { return std::stoll(option("--frames")); }
+
+std::int64_t GoldenCase::last_frame() const {
+  const std::string& frames = option("--frames");
+  return std::stoll(frames.substr(frames.find('-') + 1));
+}
+
+std::string GoldenCase::render_command() const {
+  std::string command = "render " + source_path(arguments.front());
+  for (std::size_t i = 1; i < arguments.size(); ++i) command += " " + arguments[i];
+  return command + " -q";
 }
 
 std::string GoldenCase::golden_directory() const { return source_path("tests/golden/" + name); }
@@ -29,10 +43,13 @@ std::vector<GoldenCase> read_golden_cases() {
     std::istringstream fields(line);
     GoldenCase c;
     std::string exact;
-    fields >> c.name >> c.scene >> c.frames >> c.spp >> c.shutter_angle >> c.rmse_tolerance >>
-        c.failing_fraction_tolerance >> exact;
-    if (!fields) throw std::runtime_error(path + ":" + std::to_string(number) + ": malformed case");
+    fields >> c.name >> c.rmse_tolerance >> c.failing_fraction_tolerance >> exact;
+    for (std::string word; fields >> word;) c.arguments.push_back(word);
+    if (!fields.eof() || c.arguments.empty()) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": malformed case");
+    }
     if (exact != "-") c.exact_tolerance = std::stod(exact);
+    c.first_frame();  // every case names its frames
     cases.push_back(c);
   }
   return cases;

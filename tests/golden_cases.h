@@ -8,30 +8,31 @@
 
 namespace shutter::testing {
 
-// One line of tests/golden/cases.txt: a short low-resolution sequence and how far its frames
-// may move before the regression test calls it broken.
+// One line of tests/golden/cases.txt: a short low-resolution sequence, the arguments that
+// render it (the one place they are written: scripts/update-golden.sh reads the same line),
+// and how far a frame that is no longer bit-identical lies from its golden one.
 struct GoldenCase {
   std::string name;
-  std::string scene;   // file stem under scenes/
-  std::string frames;  // A-B
-  int spp = 1;
-  double shutter_angle = 0;
-  double rmse_tolerance = 0;              // per frame, against the golden frame
+  std::vector<std::string> arguments;     // of `shutter render`, the scene first, no -o
+  double rmse_tolerance = 0;              // per frame: the seed-to-seed noise
   double failing_fraction_tolerance = 0;  // of pixels differing by more than pixel_tolerance
   std::optional<double> exact_tolerance;  // per frame, against the exact reference
 
   static constexpr double pixel_tolerance = 0.1;
-  static constexpr int width = 96, height = 54;
-  static constexpr std::uint64_t seed = 1;
 
-  // The arguments of shutter that render this case's frames (all but -o).
-  std::string render_arguments() const;
+  // The value after `option` in the arguments; throws when there is none.
+  const std::string& option(const std::string& option) const;
+  std::int64_t first_frame() const;
+  std::int64_t last_frame() const;
+  // The command line of shutter for these frames (all but -o), the scene made absolute.
+  std::string render_command() const;
   std::string golden_directory() const;  // tests/golden/<name>
 };
 
+// Throws with the line on a malformed file.
 std::vector<GoldenCase> read_golden_cases();
 
 // How GoogleTest names a case in its messages.
-inline void PrintTo(const GoldenCase& c, std::ostream* out) { *out << c.name; }  // throws with the line on a malformed file
+inline void PrintTo(const GoldenCase& c, std::ostream* out) { *out << c.name; }
 
 }  // namespace shutter::testing

@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 
+#include "analysis/image_metrics.h"
 #include "frame_comparison.h"
 #include "golden_cases.h"
 #include "io/image_file.h"
@@ -28,37 +30,48 @@ std::string frame_file(const std::string& directory, std::int64_t frame) {
   return numbered(directory + "/frame_", frame);
 }
 
-std::pair<std::int64_t, std::int64_t> frame_bounds(const GoldenCase& c) {
-  const auto dash = c.frames.find('-');
-  return {std::stoll(c.frames.substr(0, dash)), std::stoll(c.frames.substr(dash + 1))};
-}
+// Why a frame is not its golden frame.
+struct GoldenFailure {
+  std::string message;
+  bool within_noise = false;  // as far as a change of seed would move it, no further
+};
 
-// Why `frame` fails its golden frame, or nothing when it passes. A failing frame also leaves
-// its difference image (10x) in golden_diffs/ under the test's working directory.
-std::optional<std::string> golden_failure(const GoldenCase& c, std::int64_t frame,
-                                          const Image& image) {
+// Why `frame` fails its golden frame, or nothing when it is bit-identical. A failing frame also
+// leaves its difference image (10x) in golden_diffs/ under the test's working directory.
+std::optional<GoldenFailure> golden_failure(const GoldenCase& c, std::int64_t frame,
+                                            const Image& image) {
   const std::string golden_path = frame_file(c.golden_directory(), frame);
   if (!std::filesystem::exists(golden_path)) {
-    return golden_path + " is missing: run scripts/update-golden.sh";
+    return GoldenFailure{golden_path + " is missing: run scripts/update-golden.sh"};
   }
   const Image golden = read_image(golden_path);
-  const auto result = testing::compare_frames(image, golden, GoldenCase::pixel_tolerance);
-  if (result.rmse <= c.rmse_tolerance &&
-      result.failing_fraction <= c.failing_fraction_tolerance) {
+  const FrameError error = frame_error(image, golden);
+  if (!error.finite()) {
+    return GoldenFailure{c.name + " frame " + std::to_string(frame) + ": " +
+                         std::to_string(error.nonfinite_a) + " pixels are NaN or infinite"};
+  }
+  const auto bytes = static_cast<std::size_t>(image.width()) * image.height() * sizeof(Color);
+  if (image.width() == golden.width() && image.height() == golden.height() &&
+      std::memcmp(image.data(), golden.data(), bytes) == 0) {
     return std::nullopt;
   }
+  const auto result = testing::compare_frames(image, golden, GoldenCase::pixel_tolerance);
   std::filesystem::create_directories("golden_diffs");
   const std::string diff = numbered("golden_diffs/" + c.name + "_frame_", frame);
   testing::write_difference(diff, image, golden);
-  char text[256];
+  const bool within_noise = result.rmse <= c.rmse_tolerance &&
+                            result.failing_fraction <= c.failing_fraction_tolerance;
+  char text[320];
   std::snprintf(text, sizeof text,
-                "frame %lld: RMSE %.5f (allowed %g), %.2f%% of pixels off by more than %g "
-                "(allowed %.2f%%), worst %.4f at pixel (%d, %d); difference (x10) in ",
-                static_cast<long long>(frame), result.rmse, c.rmse_tolerance,
-                100 * result.failing_fraction, GoldenCase::pixel_tolerance,
+                "frame %lld is not bit-identical to its golden frame; it is %s the seed-to-seed "
+                "noise: RMSE %.5f (noise %g), %.2f%% of pixels off by more than %g (noise "
+                "%.2f%%), worst %.4f at pixel (%d, %d); difference (x10) in ",
+                static_cast<long long>(frame), within_noise ? "within" : "beyond", result.rmse,
+                c.rmse_tolerance, 100 * result.failing_fraction, GoldenCase::pixel_tolerance,
                 100 * c.failing_fraction_tolerance, result.max_error, result.max_x,
                 result.max_y);
-  return c.name + " " + text + std::filesystem::absolute(diff).string();
+  return GoldenFailure{c.name + " " + text + std::filesystem::absolute(diff).string(),
+                       within_noise};
 }
 
 class GoldenRegression : public ::testing::TestWithParam<GoldenCase> {};
@@ -66,24 +79,23 @@ class GoldenRegression : public ::testing::TestWithParam<GoldenCase> {};
 TEST_P(GoldenRegression, EveryFrameMatchesItsGoldenAndTheExactReference) {
   const GoldenCase& c = GetParam();
   testing::TempDir dir;
-  const auto render = testing::run_shutter(c.render_arguments() + " -o " +
-                                           (dir / "frame_%04d.exr"));
+  const auto render = testing::run_shutter(c.render_command() + " -o " + (dir / "frame_%04d.exr"));
   ASSERT_EQ(render.status, 0) << render.output;
-  const auto [first, last] = frame_bounds(c);
-  for (std::int64_t f = first; f <= last; ++f) {
+  for (std::int64_t f = c.first_frame(); f <= c.last_frame(); ++f) {
     if (const auto failure = golden_failure(c, f, read_image(frame_file(dir.path(), f)))) {
-      ADD_FAILURE() << *failure;
+      ADD_FAILURE() << failure->message;
     }
   }
   if (!c.exact_tolerance) return;
-  const auto exact = testing::run_shutter(c.render_arguments() + " --integrator exact -o " +
+  const auto exact = testing::run_shutter(c.render_command() + " --integrator exact -o " +
                                           (dir / "exact_%04d.exr"));
   ASSERT_EQ(exact.status, 0) << exact.output;
-  for (std::int64_t f = first; f <= last; ++f) {
+  for (std::int64_t f = c.first_frame(); f <= c.last_frame(); ++f) {
     const Image frame = read_image(frame_file(dir.path(), f));
     const Image reference = read_image(numbered(dir / "exact_", f));
-    const double rmse = testing::compare_frames(frame, reference, 1).rmse;
-    EXPECT_LE(rmse, *c.exact_tolerance) << c.name << " frame " << f << " against exact";
+    const FrameError error = frame_error(frame, reference);
+    EXPECT_TRUE(error.finite()) << c.name << " frame " << f << " or its exact reference";
+    EXPECT_LE(error.rmse, *c.exact_tolerance) << c.name << " frame " << f << " against exact";
   }
 }
 
@@ -91,8 +103,9 @@ INSTANTIATE_TEST_SUITE_P(Cases, GoldenRegression, ::testing::ValuesIn(testing::r
                          [](const auto& info) { return info.param.name; });
 
 // The regression test's reason to exist: a sampler that loses its time coordinate (every
-// sample at the shutter's opening) must fail the frames where the wheel moves and pass the
-// first, where it has barely started to turn (0.5 degrees in the frame).
+// sample at the shutter's opening) must fail every frame, and the report must tell it from
+// seed noise: within the noise on the first frame, where the wheel has barely started to turn
+// (0.5 degrees in the frame), beyond it wherever the wheel moves.
 class TimeAtOpening final : public BasicPattern {
  public:
   explicit TimeAtOpening(const Pattern& inner)
@@ -107,27 +120,31 @@ class TimeAtOpening final : public BasicPattern {
   const Pattern& inner_;
 };
 
-TEST(GoldenRegressionGuard, ABrokenTimeAxisFailsExactlyTheFramesWithMotion) {
+TEST(GoldenRegressionGuard, ABrokenTimeAxisFailsEveryFrameAndBeyondNoiseWhereTheWheelMoves) {
   const auto cases = testing::read_golden_cases();
   const auto it = std::ranges::find(cases, std::string("wagon_wheel_open"), &GoldenCase::name);
   ASSERT_NE(it, cases.end());
   const GoldenCase& c = *it;
-  const Scene scene = load_scene(testing::source_path("scenes/" + c.scene + ".toml"));
-  EmbreeDevice device;
+  const Scene scene = load_scene(testing::source_path(c.arguments.front()));
+  EmbreeDevice device(c.option("--embree-isa"));
   SceneGeometry geometry(device, scene);
-  const auto jittered = make_pattern({.name = "jittered", .dims = 3});
+  const auto jittered = make_pattern({.name = c.option("--pattern"), .dims = 3});
   const TimeAtOpening broken(*jittered);
   const auto filter = make_filter("box");
-  const RenderSettings settings{.width = GoldenCase::width, .height = GoldenCase::height,
-                                .samples_per_pixel = c.spp, .seed = GoldenCase::seed,
-                                .shutter = Shutter(0, c.shutter_angle / 360)};
+  int width = 0, height = 0;
+  ASSERT_EQ(std::sscanf(c.option("--resolution").c_str(), "%dx%d", &width, &height), 2);
+  const RenderSettings settings{.width = width, .height = height,
+                                .samples_per_pixel = std::stoi(c.option("--spp")),
+                                .seed = std::stoull(c.option("--seed")),
+                                .shutter = Shutter(0, std::stod(c.option("--shutter-angle")) / 360)};
   const FrameRenderer good(geometry, *jittered, *filter, settings);
   const FrameRenderer bad(geometry, broken, *filter, settings);
-  const auto [first, last] = frame_bounds(c);
-  for (std::int64_t f = first; f <= last; ++f) {
-    EXPECT_EQ(golden_failure(c, f, good.render(f)), std::nullopt) << "frame " << f;
+  for (std::int64_t f = c.first_frame(); f <= c.last_frame(); ++f) {
+    const auto good_failure = golden_failure(c, f, good.render(f));
+    EXPECT_FALSE(good_failure) << good_failure->message;
     const auto failure = golden_failure(c, f, bad.render(f));
-    EXPECT_EQ(failure.has_value(), f != first) << "frame " << f << ": " << failure.value_or("");
+    ASSERT_TRUE(failure) << "frame " << f;
+    EXPECT_EQ(failure->within_noise, f == c.first_frame()) << failure->message;
   }
 }
 

@@ -48,6 +48,7 @@ struct RenderOptions {
   double filter_radius = 0;
   std::uint64_t seed = 0;
   int threads = 0;
+  std::string embree_isa = "native";
   bool quiet = false;
   std::string stats;
   VideoOptions video;
@@ -123,7 +124,7 @@ void run_render(const RenderOptions& o) {
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
-  EmbreeDevice device;
+  EmbreeDevice device(o.embree_isa);
   std::unique_ptr<SceneGeometry> geometry;
   std::unique_ptr<FrameIntegrator> renderer;
   if (o.integrator == "exact") {
@@ -261,6 +262,11 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--seed", o->seed, "Seed of every random choice");
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
+  cmd->add_option("--embree-isa", o->embree_isa,
+                  "The most Embree's kernels may use: frames are bit-identical for any thread "
+                  "count, and on every machine too when this is pinned (e.g. avx2)")
+      ->check(CLI::IsMember(embree_isa_names()))
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress line");
   cmd->add_flag("--resume", o->resume,
                 "Image sequences: skip the frames already complete, render the rest");

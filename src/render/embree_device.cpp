@@ -3,11 +3,35 @@
 #include <pmmintrin.h>
 #include <xmmintrin.h>
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "core/error.h"
+#include "core/name_list.h"
 
 namespace shutter {
 
-EmbreeDevice::EmbreeDevice() : device_(rtcNewDevice(nullptr)) {
+namespace {
+
+// Embree ignores a configuration it does not understand, so the choice is checked here.
+std::string device_config(const std::string& max_isa) {
+  const auto& names = embree_isa_names();
+  if (std::find(names.begin(), names.end(), max_isa) == names.end()) {
+    throw InputError("--embree-isa " + max_isa + ": not one of " + join(names, ", "));
+  }
+  return max_isa == "native" ? "" : "max_isa=" + max_isa;
+}
+
+}  // namespace
+
+const std::vector<std::string>& embree_isa_names() {
+  static const std::vector<std::string> names = {"native", "sse2", "sse4.2", "avx", "avx2",
+                                                 "avx512"};
+  return names;
+}
+
+EmbreeDevice::EmbreeDevice(const std::string& max_isa)
+    : device_(rtcNewDevice(device_config(max_isa).c_str())) {
   if (!device_) {
     throw std::runtime_error("Embree: cannot create a device (error " +
                              std::to_string(rtcGetDeviceError(nullptr)) + ")");

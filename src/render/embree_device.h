@@ -4,6 +4,7 @@
 
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace shutter {
 
@@ -11,7 +12,10 @@ namespace shutter {
 // cannot throw across the C API; check() turns a recorded error into an exception.
 class EmbreeDevice {
  public:
-  EmbreeDevice();
+  // `max_isa` caps the instruction set of Embree's kernels, one of embree_isa_names() ("native"
+  // for the best the machine has): machines with different vector units trace bit-identical
+  // hits when it is pinned.
+  explicit EmbreeDevice(const std::string& max_isa = "native");
   ~EmbreeDevice();
   EmbreeDevice(const EmbreeDevice&) = delete;
   EmbreeDevice& operator=(const EmbreeDevice&) = delete;
@@ -26,6 +30,8 @@ class EmbreeDevice {
   mutable std::mutex mutex_;
   mutable std::string first_error_;
 };
+
+const std::vector<std::string>& embree_isa_names();
 
 // Embree is much slower on denormals; TBB worker threads start without these flags.
 void enable_flush_denormals();

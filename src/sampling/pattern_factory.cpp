@@ -1,6 +1,7 @@
 #include "sampling/pattern_factory.h"
 
 #include "core/error.h"
+#include "core/name_list.h"
 #include "sampling/designed_patterns.h"
 #include "sampling/low_discrepancy_patterns.h"
 #include "sampling/multi_jittered_pattern.h"
@@ -63,9 +64,7 @@ std::unique_ptr<Pattern> make_base(const PatternSpec& spec, int dims) {
   if (n == "halton") return make_halton(dims, r);
   if (n == "larcher-pillichshammer") return make_larcher_pillichshammer(dims, r);
   if (n == "sobol") return make_sobol(dims, r);
-  std::string choices;
-  for (const auto& name : pattern_names()) choices += (choices.empty() ? "" : ", ") + name;
-  throw InputError("unknown pattern '" + n + "' (choose one of: " + choices + ")");
+  throw InputError("unknown pattern '" + n + "' (choose one of: " + join(pattern_names()) + ")");
 }
 
 }  // namespace
