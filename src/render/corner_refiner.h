@@ -13,9 +13,9 @@ namespace shutter {
 // E; where the criteria say the five disagree, the square splits into four whose new corners
 // and centres are sampled, down to max_level. Samples sit on a lattice of 2^-(max_level+1)
 // pixel, so a corner is shared by every square, pixel and level that touches it and traced
-// once per tile (a 16x16-pixel tile owns a private cache; positions on a tile's border are
-// traced by each tile that needs them). Each sample also has a time τ, a rank-1 lattice
-// sequence keyed by its lattice position, so moving edges refine too.
+// once per tile (a tile owns a private cache; positions on a tile's border are traced by each
+// tile that needs them). Each sample also has a time τ, stratified over the shutter by its
+// lattice position (CornerLattice), so moving edges refine too.
 //
 // A pixel's value (README, "Adaptive refinement"): a square that was not split is worth
 // ½E + ⅛(A+B+C+D); a split square is the mean of its four; a square at max_level whose

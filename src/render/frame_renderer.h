@@ -7,6 +7,7 @@
 #include "filter/shutter.h"
 #include "render/frame_integrator.h"
 #include "render/scene_geometry.h"
+#include "render/traced_frame.h"
 #include "sampling/pattern.h"
 #include "scene/camera.h"
 
@@ -35,6 +36,11 @@ class FrameRenderer final : public FrameIntegrator {
   const RenderSettings& settings() const { return settings_; }
 
  private:
+  // One 4x4 block of pixels from (bx, by): its points, traced as one packet per sample index,
+  // filtered into the image.
+  void render_packet(const TracedFrame& traced, std::int64_t frame, int bx, int by,
+                     SamplePoint* lane_points, Image& image, TileCounters& counters) const;
+
   const SceneGeometry& geometry_;
   const Pattern& pattern_;
   const PixelFilter& filter_;

@@ -6,6 +6,7 @@
 #include "filter/shutter.h"
 #include "render/frame_scene.h"
 #include "render/sample_value.h"
+#include "sampling/sample_point.h"
 #include "scene/camera.h"
 
 namespace shutter {
@@ -17,6 +18,21 @@ struct FilmSample {
   double x, y;
   double u;
 };
+
+// A pattern coordinate in [0, 1) as an offset from the pixel centre across the filter's
+// support of width `support`: where the filter weighs the sample.
+inline double support_offset(double coordinate, double support) {
+  return (coordinate - 0.5) * support;
+}
+
+// Where point p of pixel (px, py)'s pattern lands: x and y on the filter's support square
+// around the pixel centre, t kept for the shutter. Every sampling integrator and the bare
+// benchmark loop map their points by this one function, so they trace the same rays.
+inline FilmSample film_sample(int px, int py, const SamplePoint& p, double support) {
+  return {.x = px + 0.5 + support_offset(p.x, support),
+          .y = py + 0.5 + support_offset(p.y, support),
+          .u = p.t};
+}
 
 // Traces film samples through one frame's scene, up to 16 at a time as one Embree packet
 // (rtcIntersect16, coherent): the pattern and adaptive integrators share it, so both trace
