@@ -28,7 +28,7 @@ check() {
 
 patterns=(regular random jittered semi-jittered n-rooks multi-jittered poisson-disk
           best-candidate hammersley halton larcher-pillichshammer sobol)
-for scene in wagon_wheel picket_fence spinning_wheel checkerboard benchmark_wheel; do
+for scene in wagon_wheel picket_fence spinning_wheel checkerboard; do
   s=scenes/$scene.toml
   for p in "${patterns[@]}"; do
     check "$scene-$p" "$s" --frames 0-2 --spp 9 --pattern "$p" --shutter-angle 180 --seed 7

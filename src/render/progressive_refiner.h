@@ -1,8 +1,8 @@
 #pragma once
 
-#include <mutex>
 #include <vector>
 
+#include "core/scratch_pool.h"
 #include "filter/pixel_filter.h"
 #include "render/adaptive_settings.h"
 #include "render/frame_integrator.h"
@@ -12,6 +12,9 @@
 #include "scene/camera.h"
 
 namespace shutter {
+
+// A pixel's running estimate while the progressive refiner renders a frame.
+struct ProgressivePixel;
 
 // Refiner B of the `adaptive` integrator: every pixel takes the first initial_spp points of
 // its own progressive pattern (the pattern integrator's mapping onto filter support and
@@ -30,16 +33,21 @@ class ProgressiveRefiner final : public FrameIntegrator {
 
   Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
+  // What the per-frame work reads: the refiner's configuration.
+  struct Config {
+    const SceneGeometry& geometry;
+    const Pattern& pattern;
+    const PixelFilter& filter;
+    RenderSettings settings;
+    AdaptiveSettings adaptive;
+  };
+
  private:
-  const SceneGeometry& geometry_;
-  const Pattern& pattern_;
-  const PixelFilter& filter_;
-  RenderSettings settings_;
-  AdaptiveSettings adaptive_;
+  Config config_;
   Camera camera_;
-  struct PixelState;
-  mutable std::mutex frame_state_mutex_;  // one frame at a time uses frame_state_
-  mutable std::vector<PixelState> frame_state_;
+  // The pixels' states, a buffer per frame in flight: allocated afresh, they cost a page
+  // fault per 4 KiB, a good part of a frame at low sample counts.
+  mutable ScratchPool<std::vector<ProgressivePixel>> pixel_buffers_;
 };
 
 }  // namespace shutter
