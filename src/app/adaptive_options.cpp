@@ -4,12 +4,13 @@
 
 #include "app/number_list.h"
 #include "core/error.h"
+#include "render/integrator_registry.h"
 
 namespace shutter {
 
 AdaptiveSettings AdaptiveOptions::settings() const {
   AdaptiveSettings s;
-  s.refiner = refiner == "progressive" ? Refiner::progressive : Refiner::corners;
+  s.refiner = refiner;
   RefinementCriteria& c = s.criteria;
   c.contrast = c.variance = c.object = c.signature = c.trace_hash = false;
   std::istringstream names(criteria);
@@ -45,10 +46,8 @@ AdaptiveSettings AdaptiveOptions::settings() const {
 }
 
 void add_adaptive_options(CLI::App& cmd, AdaptiveOptions& o) {
-  cmd.add_option("--refiner", o.refiner,
-                 "adaptive: corners (recursive corner-and-centre squares) or progressive (more "
-                 "points of a progressive pattern)")
-      ->check(CLI::IsMember({"corners", "progressive"}))
+  cmd.add_option("--refiner", o.refiner, "adaptive: " + refiners().help())
+      ->check(CLI::IsMember(refiners().names()))
       ->capture_default_str();
   cmd.add_option("--criteria", o.criteria,
                  "adaptive: what makes samples disagree, any of contrast, variance, object, "

@@ -52,17 +52,20 @@ Matrix make_matrix(bool full) {
   }
   for (const auto& [name, padded] : patterns) {
     for (int spp : spps) {
-      m.methods.push_back({.label = name + (padded ? "-padded" : ""),
-                           .pattern = {.name = name, .dims = 3, .padded = padded},
-                           .spp = spp,
-                           .parameter = spp});
+      // Member by member: GCC 12 warns of an uninitialised string when a designated
+      // initialiser leaves AdaptiveSettings to its defaults.
+      BenchMethod method;
+      method.label = name + (padded ? "-padded" : "");
+      method.pattern = {.name = name, .dims = 3, .padded = padded};
+      method.spp = method.parameter = spp;
+      m.methods.push_back(method);
     }
   }
   for (int most = 16; most <= (full ? 1024 : 256); most *= full ? 2 : 4) {
     m.methods.push_back({.label = "adaptive-progressive-sobol",
                          .integrator = "adaptive",
                          .pattern = {.name = "sobol", .dims = 3},
-                         .adaptive = {.refiner = Refiner::progressive, .max_spp = most},
+                         .adaptive = {.refiner = "progressive", .max_spp = most},
                          .parameter = most});
   }
   // Small budgets: the refiner started from fewer initial points, to few points at most.
@@ -71,7 +74,7 @@ Matrix make_matrix(bool full) {
       m.methods.push_back({.label = "adaptive-progressive-sobol-from-" + std::to_string(initial),
                            .integrator = "adaptive",
                            .pattern = {.name = "sobol", .dims = 3},
-                           .adaptive = {.refiner = Refiner::progressive, .initial_spp = initial,
+                           .adaptive = {.refiner = "progressive", .initial_spp = initial,
                                         .max_spp = most},
                            .parameter = most});
     }
@@ -79,7 +82,7 @@ Matrix make_matrix(bool full) {
   for (int level = full ? 0 : 1; level <= (full ? 4 : 3); ++level) {
     m.methods.push_back({.label = "adaptive-corners",
                          .integrator = "adaptive",
-                         .adaptive = {.refiner = Refiner::corners, .max_level = level},
+                         .adaptive = {.refiner = "corners", .max_level = level},
                          .parameter = level});
   }
   return m;

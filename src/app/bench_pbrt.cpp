@@ -36,7 +36,7 @@ void run_pbrt_comparison(const BenchOptions& o) {
   }
   methods.push_back({.label = "adaptive-progressive-sobol", .integrator = "adaptive",
                      .pattern = {.name = "sobol", .dims = 3},
-                     .adaptive = {.refiner = Refiner::progressive}});
+                     .adaptive = {.refiner = "progressive"}});
 
   std::ostringstream out;
   char line[512];

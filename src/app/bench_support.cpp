@@ -10,9 +10,8 @@
 #include "analysis/image_metrics.h"
 #include "core/error.h"
 #include "io/image_file.h"
-#include "render/corner_refiner.h"
 #include "render/exact_renderer.h"
-#include "render/progressive_refiner.h"
+#include "render/integrator_registry.h"
 #include "scene/scene_loader.h"
 
 namespace shutter {
@@ -29,20 +28,6 @@ std::string reference_path(const std::string& cache_dir, const std::string& name
                 s.shutter.close(), static_cast<unsigned long long>(s.seed),
                 static_cast<long long>(frame));
   return text;
-}
-
-std::unique_ptr<FrameIntegrator> make_integrator(const BenchMethod& m,
-                                                 const SceneGeometry& geometry,
-                                                 const Pattern& pattern, const PixelFilter& box,
-                                                 RenderSettings settings) {
-  settings.samples_per_pixel = m.spp;
-  if (m.integrator == "pattern") {
-    return std::make_unique<FrameRenderer>(geometry, pattern, box, settings);
-  }
-  if (m.adaptive.refiner == Refiner::progressive) {
-    return std::make_unique<ProgressiveRefiner>(geometry, pattern, box, settings, m.adaptive);
-  }
-  return std::make_unique<CornerRefiner>(geometry, settings, m.adaptive);
 }
 
 }  // namespace
@@ -94,7 +79,11 @@ BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
                              const SceneGeometry& geometry) {
   const auto pattern = make_pattern(method.pattern);
   const BoxFilter box;
-  const auto integrator = make_integrator(method, geometry, *pattern, box, scene.settings);
+  RenderSettings settings = scene.settings;
+  settings.samples_per_pixel = method.spp;
+  const auto integrator = make_integrator(
+      method.integrator, {.geometry = geometry, .pattern = *pattern, .filter = box,
+                          .settings = settings, .adaptive = method.adaptive});
   SequenceError error;
   BenchResult r;
   const auto warmup_start = std::chrono::steady_clock::now();

@@ -19,10 +19,7 @@
 #include "io/whole_file.h"
 #include "render/embree_device.h"
 #include "io/image_file.h"
-#include "render/corner_refiner.h"
-#include "render/exact_renderer.h"
-#include "render/frame_renderer.h"
-#include "render/progressive_refiner.h"
+#include "render/integrator_registry.h"
 #include "render/scene_geometry.h"
 #include "sampling/pattern_factory.h"
 #include "scene/scene_loader.h"
@@ -125,31 +122,18 @@ void run_render(const RenderOptions& o) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
   EmbreeDevice device(o.embree_isa);
-  std::unique_ptr<SceneGeometry> geometry;
-  std::unique_ptr<FrameIntegrator> renderer;
-  if (o.integrator == "exact") {
-    renderer = std::make_unique<ExactRenderer>(scene, settings.width, settings.height,
-                                               settings.shutter, *filter, o.tolerance);
-  } else if (o.integrator == "adaptive") {
-    const AdaptiveSettings adaptive = o.adaptive.settings();
-    geometry = std::make_unique<SceneGeometry>(device, scene);
-    if (adaptive.refiner == Refiner::progressive) {
-      renderer = std::make_unique<ProgressiveRefiner>(*geometry, *pattern, *filter, settings,
-                                                      adaptive);
-    } else {
-      if (filter->name() != "box" || filter->radius() != 0.5) {
-        throw InputError("--refiner corners reconstructs each pixel's own square: it needs "
-                         "--filter box with radius 0.5");
-      }
-      renderer = std::make_unique<CornerRefiner>(*geometry, settings, adaptive);
-    }
-  } else {
-    geometry = std::make_unique<SceneGeometry>(device, scene);
-    renderer = std::make_unique<FrameRenderer>(*geometry, *pattern, *filter, settings);
-  }
+  const SceneGeometry geometry(device, scene);
+  const auto renderer = make_integrator(o.integrator, {.geometry = geometry,
+                                                       .pattern = *pattern,
+                                                       .filter = *filter,
+                                                       .settings = settings,
+                                                       .adaptive = o.adaptive.settings(),
+                                                       .tolerance = o.tolerance});
   const auto map_pattern = FramePattern::parse(o.adaptive.refinement_map);
   if (!o.adaptive.refinement_map.empty()) {
-    if (o.integrator != "adaptive") throw InputError("--refinement-map needs --integrator adaptive");
+    if (!integrators().at(o.integrator).maps_refinement) {
+      throw InputError("--refinement-map needs --integrator adaptive");
+    }
     if (!map_pattern && frames.size() > 1) {
       throw InputError("--refinement-map " + o.adaptive.refinement_map +
                        ": give a pattern such as map_%04d.png for more than one frame");
@@ -197,7 +181,8 @@ void run_render(const RenderOptions& o) {
         {"resolution", {settings.width, settings.height}},
         {"integrator", o.integrator},
         {"spp", settings.samples_per_pixel},
-        {"pattern", o.integrator == "exact" ? nlohmann::json() : nlohmann::json(pattern->name())},
+        {"pattern", integrators().at(o.integrator).uses_pattern ? nlohmann::json(pattern->name())
+                                                                : nlohmann::json()},
         {"shutter_open", settings.shutter.open()},
         {"shutter_close", settings.shutter.close()},
         {"shutter_shape", o.shutter_shape},
@@ -244,10 +229,8 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shutter-ramp", o->shutter_ramp,
                   "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
       ->capture_default_str();
-  cmd->add_option("--integrator", o->integrator,
-                  "pattern (samples from --pattern), adaptive (refined where samples disagree) "
-                  "or exact (analytic areas, the reference)")
-      ->check(CLI::IsMember({"pattern", "adaptive", "exact"}))
+  cmd->add_option("--integrator", o->integrator, integrators().help())
+      ->check(CLI::IsMember(integrators().names()))
       ->capture_default_str();
   add_adaptive_options(*cmd, o->adaptive);
   cmd->add_option("--tolerance", o->tolerance,

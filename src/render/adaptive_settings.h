@@ -1,17 +1,16 @@
 #pragma once
 
+#include <string>
+
 #include "render/refinement_criteria.h"
 
 namespace shutter {
 
-// The `adaptive` integrator's two refiners (DESIGN §4) and their settings.
-enum class Refiner {
-  corners,      // Whitted's recursive corner-and-centre refinement on a lattice
-  progressive,  // more points of the pixel's own progressive pattern where needed
-};
-
+// The `adaptive` integrator's settings, for both of its refiners (render/integrator_registry.h
+// lists them: corners, Whitted's recursive corner-and-centre refinement on a lattice, and
+// progressive, more points of the pixel's own progressive pattern where needed).
 struct AdaptiveSettings {
-  Refiner refiner = Refiner::corners;
+  std::string refiner = "corners";
   RefinementCriteria criteria;
   // corners: squares of 2^-max_level pixels at the deepest; every pixel is subdivided to
   // min_level in the initial phase; jitter_initial moves the initial samples off the lattice.
