@@ -44,7 +44,7 @@ void design_poisson_disk(benchmark::State& state) {
 }
 
 const bool registered = [] {
-  for (const auto& name : pattern_names()) {
+  for (const auto& name : patterns().names()) {
     benchmark::RegisterBenchmark(("per_pixel/" + name).c_str(), per_pixel, name, false)
         ->Arg(16)->Arg(64)->Arg(256);
   }

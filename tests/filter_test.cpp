@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "filter/pixel_filter.h"
 #include "filter/shutter.h"
+#include "test_support.h"
 
 namespace shutter {
 namespace {
@@ -17,7 +18,7 @@ double integrate(const auto& f, double a, double b, int n = 200000) {
 }
 
 TEST(PixelFilter, EachIntegratesToOneAndVanishesBeyondItsRadius) {
-  for (const auto& name : filter_names()) {
+  for (const auto& name : filters().names()) {
     for (double radius : {0.5, 1.0, 2.0, 3.0}) {
       const auto filter = make_filter(name, radius);
       SCOPED_TRACE(name + " radius " + std::to_string(radius));
@@ -48,9 +49,30 @@ TEST(PixelFilter, MitchellHasNegativeLobesAndDefaultsAreStandard) {
   EXPECT_THROW(make_filter("box", 100), InputError);
 }
 
+// A radius of 1e-200 made all-NaN frames and -3 silently became the default: both are refused,
+// and the smallest radius allowed still gives finite weights that integrate to one.
+TEST(PixelFilter, RadiiOutsideTheirRangeAreRefused) {
+  for (const auto& name : filters().names()) {
+    SCOPED_TRACE(name);
+    for (double bad : {1e-200, 0.0, -3.0, 9.0, std::nan("")}) {
+      EXPECT_THROW(make_filter(name, bad), InputError) << bad;
+    }
+    const auto smallest = make_filter(name, min_filter_radius);
+    EXPECT_TRUE(std::isfinite(smallest->weight(0, 0)));
+    EXPECT_NEAR(integrate([&](double x) { return smallest->profile(x); }, -min_filter_radius,
+                          min_filter_radius),
+                1.0, 1e-4);
+  }
+  const auto r = testing::run_shutter("render " + testing::source_path("scenes/wagon_wheel.toml") +
+                                      " --frames 0 --filter tent --filter-radius=-3 -o x.mkv");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--filter-radius"), std::string::npos) << r.output;
+}
+
 TEST(Shutter, EveryShapeIntegratesToOneAndItsWarpIsItsInverseCdf) {
-  for (const auto& name : shutter_shape_names()) {
-    const Shutter s(0, 1, parse_shutter_shape(name), 0.2);
+  for (const ShutterShapeEntry& entry : shutter_shapes()) {
+    const std::string& name = entry.name;
+    const Shutter s(0, 1, entry.shape, 0.2);
     SCOPED_TRACE(name);
     EXPECT_NEAR(integrate([&](double x) { return s.density(x); }, 0, 1), 1.0, 1e-6);
     EXPECT_NEAR(s.warp(0), 0.0, 1e-9);

@@ -38,7 +38,7 @@ std::string variant_name(const ::testing::TestParamInfo<Variant>& info) {
 
 std::vector<Variant> every_variant() {
   std::vector<Variant> v;
-  for (const auto& name : pattern_names()) {
+  for (const auto& name : patterns().names()) {
     v.push_back({name, 2, false});
     v.push_back({name, 3, false});
     v.push_back({name, 3, true});

@@ -241,7 +241,7 @@ TEST(Stability, NoMethodGivesNaNNegativeOrOutOfRangePixelsAtLowSampleCounts) {
       }
     }
   };
-  for (const auto& name : pattern_names()) {
+  for (const auto& name : patterns().names()) {
     for (bool padded : {false, true}) {
       for (int spp = 1; spp <= 4; ++spp) {
         check(render_pattern(wheel.geometry, {.name = name, .padded = padded}, spp, 48, 27, 360,

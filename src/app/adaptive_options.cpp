@@ -12,23 +12,10 @@ AdaptiveSettings AdaptiveOptions::settings() const {
   AdaptiveSettings s;
   s.refiner = refiner;
   RefinementCriteria& c = s.criteria;
-  c.contrast = c.variance = c.object = c.signature = c.trace_hash = false;
+  for (const CriterionEntry& entry : shutter::criteria()) c.*entry.flag = false;
   std::istringstream names(criteria);
   for (std::string name; std::getline(names, name, ',');) {
-    if (name == "contrast") {
-      c.contrast = true;
-    } else if (name == "variance") {
-      c.variance = true;
-    } else if (name == "object") {
-      c.object = true;
-    } else if (name == "signature") {
-      c.signature = true;
-    } else if (name == "trace-hash") {
-      c.trace_hash = true;
-    } else if (name != "none") {
-      throw InputError("--criteria " + criteria + ": unknown criterion '" + name +
-                       "' (contrast, variance, object, signature, trace-hash or none)");
-    }
+    if (name != "none") c.*shutter::criteria().at(name).flag = true;
   }
   parse_numbers("--contrast", contrast, &c.contrast_threshold.r, &c.contrast_threshold.g,
                 &c.contrast_threshold.b);
@@ -50,8 +37,8 @@ void add_adaptive_options(CLI::App& cmd, AdaptiveOptions& o) {
       ->check(CLI::IsMember(refiners().names()))
       ->capture_default_str();
   cmd.add_option("--criteria", o.criteria,
-                 "adaptive: what makes samples disagree, any of contrast, variance, object, "
-                 "signature, trace-hash (or none)")
+                 "adaptive: what makes samples disagree, any of these, comma-separated, or "
+                 "none. " + criteria().help())
       ->capture_default_str();
   cmd.add_option("--contrast", o.contrast, "adaptive: contrast thresholds R,G,B (Mitchell's)")
       ->capture_default_str();

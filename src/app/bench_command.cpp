@@ -40,17 +40,17 @@ Matrix make_matrix(bool full) {
   m.height = full ? 180 : 90;
   std::vector<int> spps;
   for (int n = 1; n <= (full ? 256 : 64); n *= full ? 2 : 4) spps.push_back(n);
-  std::vector<std::pair<std::string, bool>> patterns = {
+  std::vector<std::pair<std::string, bool>> lines = {
       {"regular", false}, {"random", false}, {"jittered", false}, {"jittered", true},
       {"n-rooks", false}, {"halton", false}, {"sobol", false}};
   if (full) {
-    patterns = {};
-    for (const auto& name : pattern_names()) patterns.push_back({name, false});
+    lines = {};
+    for (const auto& name : patterns().names()) lines.push_back({name, false});
     for (const char* name : {"jittered", "halton", "sobol", "best-candidate"}) {
-      patterns.push_back({name, true});
+      lines.push_back({name, true});
     }
   }
-  for (const auto& [name, padded] : patterns) {
+  for (const auto& [name, padded] : lines) {
     for (int spp : spps) {
       // Member by member: GCC 12 warns of an uninitialised string when a designated
       // initialiser leaves AdaptiveSettings to its defaults.

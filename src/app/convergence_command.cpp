@@ -22,7 +22,7 @@ struct ConvergenceOptions {
 void run_convergence(const ConvergenceOptions& o) {
   std::vector<PatternSpec> specs;
   if (o.all) {
-    for (const auto& name : pattern_names()) {
+    for (const auto& name : patterns().names()) {
       PatternSpec s = o.pattern;
       s.name = name;
       s.dims = 2;

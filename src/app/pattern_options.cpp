@@ -3,8 +3,8 @@
 namespace shutter {
 
 void add_pattern_options(CLI::App& command, PatternSpec& spec) {
-  command.add_option("--pattern", spec.name, "Sampling pattern")
-      ->check(CLI::IsMember(pattern_names()))
+  command.add_option("--pattern", spec.name, "Sampling pattern. " + patterns().help())
+      ->check(CLI::IsMember(patterns().names()))
       ->capture_default_str();
   command.add_flag("--padded", spec.padded,
                    "3D from the 2D pattern plus shuffled stratified time, instead of joint 3D");

@@ -42,7 +42,7 @@ struct RenderOptions {
   std::string integrator = "pattern";
   double tolerance = 1e-5;
   std::string filter = "box";
-  double filter_radius = 0;
+  std::optional<double> filter_radius;
   std::uint64_t seed = 0;
   int threads = 0;
   std::string embree_isa = "native";
@@ -78,7 +78,7 @@ nlohmann::json frame_json(const FrameRecord& r) {
 }
 
 Shutter render_shutter(const RenderOptions& o, const Scene& scene) {
-  const ShutterShape shape = parse_shutter_shape(o.shutter_shape);
+  const ShutterShape shape = shutter_shapes().at(o.shutter_shape).shape;
   if (o.shutter_open || o.shutter_close) {
     if (o.shutter_angle) throw InputError("give --shutter-angle or --shutter-open/--shutter-close");
     const double open = o.shutter_open.value_or(0), close = o.shutter_close.value_or(open);
@@ -223,8 +223,8 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shutter-close", o->shutter_close,
                   "When it closes (may reach beyond the frame interval)")
       ->check(CLI::Range(-4.0, 4.0));
-  cmd->add_option("--shutter-shape", o->shutter_shape, "Shutter shape")
-      ->check(CLI::IsMember(shutter_shape_names()))
+  cmd->add_option("--shutter-shape", o->shutter_shape, "Shutter shape. " + shutter_shapes().help())
+      ->check(CLI::IsMember(shutter_shapes().names()))
       ->capture_default_str();
   cmd->add_option("--shutter-ramp", o->shutter_ramp,
                   "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
@@ -237,11 +237,17 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                   "exact: absolute error allowed per pixel and moving part")
       ->check(CLI::Range(1e-12, 1e-1))
       ->capture_default_str();
-  cmd->add_option("--filter", o->filter, "Spatial filter")
-      ->check(CLI::IsMember(filter_names()))
+  cmd->add_option("--filter", o->filter, "Spatial filter. " + filters().help())
+      ->check(CLI::IsMember(filters().names()))
       ->capture_default_str();
+  std::string radii;
+  for (const FilterEntry& f : filters()) {
+    radii += (radii.empty() ? "" : ", ") + f.name + " " + CLI::detail::to_string(f.default_radius);
+  }
   cmd->add_option("--filter-radius", o->filter_radius,
-                  "Filter radius in pixels (default: box 0.5, tent 1, gaussian 1.5, mitchell 2)");
+                  "Filter radius in pixels, from " + CLI::detail::to_string(min_filter_radius) +
+                      " to " + CLI::detail::to_string(max_filter_radius) + " (default: " + radii +
+                      ")");
   cmd->add_option("--seed", o->seed, "Seed of every random choice");
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 1024));

@@ -42,21 +42,35 @@ double MitchellFilter::profile(double x) const {
   return k / 6 * s;  // the kernel integrates to 1 over [-2, 2]; rescaling x rescales it by s
 }
 
-const std::vector<std::string>& filter_names() {
-  static const std::vector<std::string> names = {"box", "tent", "gaussian", "mitchell"};
-  return names;
+namespace {
+
+template <class Filter>
+std::unique_ptr<PixelFilter> make_at(double radius) {
+  return std::make_unique<Filter>(radius);
 }
 
-std::unique_ptr<PixelFilter> make_filter(const std::string& name, double radius) {
-  if (radius > 8 || std::isnan(radius)) {
-    throw InputError("--filter-radius must be in (0, 8] pixels");
+}  // namespace
+
+const NamedTable<FilterEntry>& filters() {
+  static const NamedTable<FilterEntry> table(
+      "--filter",
+      {{"box", "the pixel's square at radius 0.5: a plain mean", 0.5, make_at<BoxFilter>},
+       {"tent", "linear falloff to the radius", 1.0, make_at<TentFilter>},
+       {"gaussian", "σ = radius/3, shifted to reach 0 at the radius", 1.5, make_at<GaussianFilter>},
+       {"mitchell", "Mitchell–Netravali B = C = 1/3, with negative lobes", 2.0,
+        make_at<MitchellFilter>}});
+  return table;
+}
+
+std::unique_ptr<PixelFilter> make_filter(const std::string& name, std::optional<double> radius) {
+  const FilterEntry& entry = filters().at(name);
+  const double r = radius.value_or(entry.default_radius);
+  if (!(r >= min_filter_radius && r <= max_filter_radius)) {
+    throw InputError("--filter-radius " + std::to_string(r) + ": must be from " +
+                     std::to_string(min_filter_radius) + " to " +
+                     std::to_string(max_filter_radius) + " pixels");
   }
-  const bool fallback = radius <= 0;
-  if (name == "box") return std::make_unique<BoxFilter>(fallback ? 0.5 : radius);
-  if (name == "tent") return std::make_unique<TentFilter>(fallback ? 1.0 : radius);
-  if (name == "gaussian") return std::make_unique<GaussianFilter>(fallback ? 1.5 : radius);
-  if (name == "mitchell") return std::make_unique<MitchellFilter>(fallback ? 2.0 : radius);
-  throw InputError("unknown filter '" + name + "' (choose box, tent, gaussian or mitchell)");
+  return entry.make(r);
 }
 
 }  // namespace shutter

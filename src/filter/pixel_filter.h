@@ -1,12 +1,15 @@
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
-#include <vector>
+
+#include "core/named_table.h"
 
 namespace shutter {
 
-// The spatial anti-aliasing filter h of DESIGN §1. Each pixel's pattern is mapped onto the
+// The spatial anti-aliasing filter h of the frame equation (docs/design.md). Each pixel's pattern is mapped onto the
 // filter's support square [-r, r]² around the pixel centre (per-pixel supports, so pixels never
 // write to each other and tiles stay independent), and each sample is weighted by h: the
 // lecture's estimate Σ f·h / Σ h. All filters here are separable, h(x, y) = g(x)·g(y).
@@ -65,9 +68,24 @@ class MitchellFilter final : public PixelFilter {
   double profile(double x) const override;
 };
 
-const std::vector<std::string>& filter_names();
-// radius <= 0 takes the filter's default. Throws InputError for an unknown name or a radius
-// outside (0, 8].
-std::unique_ptr<PixelFilter> make_filter(const std::string& name, double radius = 0);
+// A filter of the table: its name and help line, the radius it takes when none is given, and
+// how to make it at a radius.
+struct FilterEntry {
+  std::string name;
+  std::string help;
+  double default_radius;
+  std::function<std::unique_ptr<PixelFilter>(double radius)> make;
+};
+
+const NamedTable<FilterEntry>& filters();  // --filter
+
+// Radii below this are refused: a support narrower than a thousandth of a pixel catches no
+// sample, and its weights underflow.
+inline constexpr double min_filter_radius = 1e-3, max_filter_radius = 8;
+
+// The filter `name` at `radius` (its default when none is given). Throws InputError for an
+// unknown name or a radius outside [min_filter_radius, max_filter_radius].
+std::unique_ptr<PixelFilter> make_filter(const std::string& name,
+                                         std::optional<double> radius = {});
 
 }  // namespace shutter

@@ -81,17 +81,14 @@ double Shutter::density(double x) const {
   return h;
 }
 
-const std::vector<std::string>& shutter_shape_names() {
-  static const std::vector<std::string> names = {"box", "tent", "gaussian", "trapezoid"};
-  return names;
-}
-
-ShutterShape parse_shutter_shape(const std::string& name) {
-  if (name == "box") return ShutterShape::Box;
-  if (name == "tent") return ShutterShape::Tent;
-  if (name == "gaussian") return ShutterShape::Gaussian;
-  if (name == "trapezoid") return ShutterShape::Trapezoid;
-  throw InputError("unknown shutter shape '" + name + "' (choose box, tent, gaussian, trapezoid)");
+const NamedTable<ShutterShapeEntry>& shutter_shapes() {
+  static const NamedTable<ShutterShapeEntry> table(
+      "--shutter-shape",
+      {{"box", "a mechanical shutter: every open instant counts the same", ShutterShape::Box},
+       {"tent", "rises linearly to the middle and falls again", ShutterShape::Tent},
+       {"gaussian", "σ = open interval/6, truncated at ±3σ", ShutterShape::Gaussian},
+       {"trapezoid", "linear ramps of --shutter-ramp each", ShutterShape::Trapezoid}});
+  return table;
 }
 
 }  // namespace shutter

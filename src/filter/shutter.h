@@ -4,9 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "core/named_table.h"
+
 namespace shutter {
 
-// The temporal filter s of DESIGN §1: when the shutter opens and closes, as fractions of the
+// The temporal filter s of the frame equation (docs/design.md): when the shutter opens and closes, as fractions of the
 // frame interval after the frame's time (a 180° shutter is open = 0, close = 0.5; a tent over
 // two frame intervals is open = -0.5, close = 1.5), and how its sensitivity varies while open.
 // open == close is the instantaneous exposure that strobes.
@@ -60,8 +62,12 @@ class Shutter {
   double ramp_;  // Box is a trapezoid with ramp 0, Tent with ramp 1/2
 };
 
-const std::vector<std::string>& shutter_shape_names();
-// Throws InputError for an unknown name.
-ShutterShape parse_shutter_shape(const std::string& name);
+struct ShutterShapeEntry {
+  std::string name;
+  std::string help;
+  ShutterShape shape;
+};
+
+const NamedTable<ShutterShapeEntry>& shutter_shapes();  // --shutter-shape
 
 }  // namespace shutter

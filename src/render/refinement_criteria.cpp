@@ -14,6 +14,20 @@ bool contrast_exceeds(float low, float high, float threshold) {
 
 }  // namespace
 
+const NamedTable<CriterionEntry>& criteria() {
+  static const NamedTable<CriterionEntry> table(
+      "--criteria",
+      {{"contrast", "Mitchell's (max - min)/(max + min) per channel against --contrast",
+        &RefinementCriteria::contrast},
+       {"variance", "standard error of the mean luminance against --variance-threshold",
+        &RefinementCriteria::variance},
+       {"object", "samples hit different parts", &RefinementCriteria::object},
+       {"signature", "different spokes, pickets or checker cells of one part",
+        &RefinementCriteria::signature},
+       {"trace-hash", "object and signature combined", &RefinementCriteria::trace_hash}});
+  return table;
+}
+
 bool SampleSummary::needs_refinement(const RefinementCriteria& c) const {
   if (count_ < 2) return false;
   if ((c.object && objects_differ_) || (c.signature && signatures_differ_) ||

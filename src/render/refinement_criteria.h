@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cstdint>
 #include <span>
+#include <string>
+
+#include "core/named_table.h"
 
 #include "core/luminance.h"
 #include "render/sample_value.h"
 
 namespace shutter {
 
-// The refinement criteria of the lecture (DESIGN §4), each switchable: when any switched-on
+// The refinement criteria of the lecture (docs/adaptive.md), each switchable: when any switched-on
 // criterion finds that a group of samples (a square's corners and centre, a pixel's samples
 // and its neighbours') disagree, that group is refined.
 struct RefinementCriteria {
@@ -24,6 +27,15 @@ struct RefinementCriteria {
   bool signature = true;    // ... or different spokes, pickets or checker cells of one object
   bool trace_hash = false;  // ... or different trace trees (object and signature combined)
 };
+
+// A criterion of the table: its name, help line, and the switch it turns on.
+struct CriterionEntry {
+  std::string name;
+  std::string help;
+  bool RefinementCriteria::*flag;
+};
+
+const NamedTable<CriterionEntry>& criteria();  // --criteria
 
 // What the criteria need to know of a group of samples, gathered one sample at a time and
 // mergeable, so a pixel's group can grow without keeping its samples.

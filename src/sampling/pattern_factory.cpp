@@ -1,7 +1,6 @@
 #include "sampling/pattern_factory.h"
 
 #include "core/error.h"
-#include "core/name_list.h"
 #include "sampling/designed_patterns.h"
 #include "sampling/low_discrepancy_patterns.h"
 #include "sampling/multi_jittered_pattern.h"
@@ -12,62 +11,75 @@
 
 namespace shutter {
 
-const std::vector<std::string>& pattern_names() {
-  static const std::vector<std::string> names = {"regular",
-                                                 "random",
-                                                 "jittered",
-                                                 "semi-jittered",
-                                                 "n-rooks",
-                                                 "multi-jittered",
-                                                 "poisson-disk",
-                                                 "best-candidate",
-                                                 "hammersley",
-                                                 "halton",
-                                                 "larcher-pillichshammer",
-                                                 "sobol"};
-  return names;
-}
-
 namespace {
 
-std::unique_ptr<Pattern> make_base(const PatternSpec& spec, int dims) {
-  const Randomization r = spec.randomized ? Randomization::ToroidalShift : Randomization::None;
-  const std::string& n = spec.name;
-  if (n == "regular") return std::make_unique<StratifiedPattern>(n, dims, 0.0);
-  if (n == "random") return std::make_unique<RandomPattern>(dims);
-  if (n == "jittered") return std::make_unique<StratifiedPattern>(n, dims, 1.0);
-  if (n == "semi-jittered") {
-    if (!(spec.jitter_extent > 0 && spec.jitter_extent < 1)) {
-      throw InputError("semi-jittered: the jitter extent must be between 0 and 1 (exclusive)");
-    }
-    return std::make_unique<StratifiedPattern>(n, dims, spec.jitter_extent);
+Randomization randomization(const PatternSpec& spec) {
+  return spec.randomized ? Randomization::ToroidalShift : Randomization::None;
+}
+
+std::unique_ptr<Pattern> make_semi_jittered(const PatternSpec& spec, int dims) {
+  if (!(spec.jitter_extent > 0 && spec.jitter_extent < 1)) {
+    throw InputError("semi-jittered: the jitter extent must be between 0 and 1 (exclusive)");
   }
-  if (n == "n-rooks") return std::make_unique<NRooksPattern>(dims);
-  if (n == "multi-jittered") return std::make_unique<MultiJitteredPattern>(dims);
-  if (n == "poisson-disk") {
-    if (!(spec.poisson_radius > 0 && spec.poisson_radius <= 1)) {
-      throw InputError("poisson-disk: the relative radius must be in (0, 1]");
-    }
-    if (!(spec.poisson_time_scale > 0 && spec.poisson_time_scale <= 100)) {
-      throw InputError("poisson-disk: the time scale must be in (0, 100]");
-    }
-    return std::make_unique<PoissonDiskPattern>(dims, spec.poisson_radius, spec.poisson_time_scale,
-                                                r);
+  return std::make_unique<StratifiedPattern>(spec.name, dims, spec.jitter_extent);
+}
+
+std::unique_ptr<Pattern> make_poisson_disk(const PatternSpec& spec, int dims) {
+  if (!(spec.poisson_radius > 0 && spec.poisson_radius <= 1)) {
+    throw InputError("poisson-disk: the relative radius must be in (0, 1]");
   }
-  if (n == "best-candidate") {
-    if (spec.best_candidate_quality < 1 || spec.best_candidate_quality > 1000) {
-      throw InputError("best-candidate: the quality factor must be from 1 to 1000");
-    }
-    return std::make_unique<BestCandidatePattern>(dims, spec.best_candidate_quality, r);
+  if (!(spec.poisson_time_scale > 0 && spec.poisson_time_scale <= 100)) {
+    throw InputError("poisson-disk: the time scale must be in (0, 100]");
   }
-  if (n == "hammersley") return make_hammersley(dims, r);
-  if (n == "halton") return make_halton(dims, r);
-  if (n == "larcher-pillichshammer") return make_larcher_pillichshammer(dims, r);
-  if (n == "sobol") return make_sobol(dims, r);
-  throw InputError("unknown pattern '" + n + "' (choose one of: " + join(pattern_names()) + ")");
+  return std::make_unique<PoissonDiskPattern>(dims, spec.poisson_radius, spec.poisson_time_scale,
+                                              randomization(spec));
+}
+
+std::unique_ptr<Pattern> make_best_candidate(const PatternSpec& spec, int dims) {
+  if (spec.best_candidate_quality < 1 || spec.best_candidate_quality > 1000) {
+    throw InputError("best-candidate: the quality factor must be from 1 to 1000");
+  }
+  return std::make_unique<BestCandidatePattern>(dims, spec.best_candidate_quality,
+                                                randomization(spec));
+}
+
+// A construction that takes only its dimension and randomisation.
+template <std::unique_ptr<Pattern> (*construct)(int, Randomization)>
+std::unique_ptr<Pattern> randomized(const PatternSpec& spec, int dims) {
+  return construct(dims, randomization(spec));
+}
+
+// The stratified patterns, by how far each point may stray from its stratum's centre.
+template <double jitter>
+std::unique_ptr<Pattern> stratified(const PatternSpec& spec, int dims) {
+  return std::make_unique<StratifiedPattern>(spec.name, dims, jitter);
+}
+
+template <class P>
+std::unique_ptr<Pattern> plain(const PatternSpec&, int dims) {
+  return std::make_unique<P>(dims);
 }
 
 }  // namespace
+
+const NamedTable<PatternEntry>& patterns() {
+  static const NamedTable<PatternEntry> table(
+      "--pattern",
+      {{"regular", "one point at the centre of each stratum", stratified<0.0>},
+       {"random", "independent uniform points", plain<RandomPattern>},
+       {"jittered", "one uniform point in each stratum", stratified<1.0>},
+       {"semi-jittered", "jitter of --jitter-extent of the stratum", make_semi_jittered},
+       {"n-rooks", "one point in each row and column (Latin hypercube)", plain<NRooksPattern>},
+       {"multi-jittered", "jittered and n-rooks at once", plain<MultiJitteredPattern>},
+       {"poisson-disk", "dart throwing with a minimum distance", make_poisson_disk},
+       {"best-candidate", "Mitchell's best candidate, progressive", make_best_candidate},
+       {"hammersley", "i/n beside radical inverses in bases 2 and 3", randomized<make_hammersley>},
+       {"halton", "radical inverses in bases 2, 3 and 5, progressive", randomized<make_halton>},
+       {"larcher-pillichshammer", "i/n beside the Larcher-Pillichshammer radical inverse",
+        randomized<make_larcher_pillichshammer>},
+       {"sobol", "Sobol' points, Owen-scrambled, progressive", randomized<make_sobol>}});
+  return table;
+}
 
 std::unique_ptr<Pattern> make_pattern(const PatternSpec& spec) {
   if (spec.dims != 2 && spec.dims != 3) {
@@ -75,9 +87,9 @@ std::unique_ptr<Pattern> make_pattern(const PatternSpec& spec) {
   }
   if (spec.padded) {
     if (spec.dims != 3) throw InputError("--padded makes a 3D pattern: it needs --dims 3");
-    return std::make_unique<PaddedPattern>(make_base(spec, 2));
+    return std::make_unique<PaddedPattern>(patterns().at(spec.name).make(spec, 2));
   }
-  return make_base(spec, spec.dims);
+  return patterns().at(spec.name).make(spec, spec.dims);
 }
 
 }  // namespace shutter

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/named_table.h"
 #include "sampling/pattern.h"
 
 namespace shutter {
@@ -19,8 +21,16 @@ struct PatternSpec {
   int best_candidate_quality = 10;  // Mitchell's q
 };
 
-// The CLI names of every pattern make_pattern() knows, in the order help text lists them.
-const std::vector<std::string>& pattern_names();
+// A pattern of the table: its name, help line, and how to make it in 2 or 3 dimensions from a
+// spec (which it checks for the parameters it reads).
+struct PatternEntry {
+  std::string name;
+  std::string help;
+  std::function<std::unique_ptr<Pattern>(const PatternSpec&, int dims)> make;
+};
+
+// Every pattern make_pattern() knows, in the order help text lists them: --pattern.
+const NamedTable<PatternEntry>& patterns();
 
 // Throws InputError naming the valid choices when the name or a parameter is wrong.
 std::unique_ptr<Pattern> make_pattern(const PatternSpec& spec);
