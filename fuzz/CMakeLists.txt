@@ -1,13 +1,7 @@
-# The scene loader under libFuzzer (clang only: configure with the `fuzz` preset). toml++ is
-# compiled header-only here so that its parser is instrumented for coverage too.
-add_executable(scene_loader_fuzzer
-  scene_loader_fuzzer.cpp
-  ${PROJECT_SOURCE_DIR}/src/scene/scene_loader.cpp
-  ${PROJECT_SOURCE_DIR}/src/scene/toml_reader.cpp
-  ${PROJECT_SOURCE_DIR}/src/scene/scene_characters.cpp
-  ${PROJECT_SOURCE_DIR}/src/scene/wheel.cpp)
-target_include_directories(scene_loader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(scene_loader_fuzzer PRIVATE TOML_HEADER_ONLY=1)
-target_compile_options(scene_loader_fuzzer PRIVATE
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g -O1)
+# The scene loader under libFuzzer (clang only: configure with the `fuzz` preset, which
+# instruments the whole library for coverage, toml++'s parser included: src/CMakeLists.txt).
+add_executable(scene_loader_fuzzer scene_loader_fuzzer.cpp)
+target_link_libraries(scene_loader_fuzzer PRIVATE shutter_lib)
+target_compile_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(scene_loader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+shutter_warnings(scene_loader_fuzzer)

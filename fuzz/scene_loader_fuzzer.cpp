@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "core/error.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <vector>
 
+#include "objects/fence.h"
+#include "objects/checkerboard.h"
 #include "analysis/image_metrics.h"
 #include "core/error.h"
 #include "render/corner_quadrature.h"
@@ -33,8 +35,8 @@ Scene flat_scene(int width, int height, double pixel) {
 }
 
 // A fence of static pickets standing across the whole image height.
-FenceDesc pickets(int count, double width, double spacing, double first_left, Color color) {
-  FenceDesc f;
+Fence pickets(int count, double width, double spacing, double first_left, Color color) {
+  Fence f;
   f.pickets = count;
   f.picket_width = width;
   f.spacing = spacing;
@@ -106,7 +108,7 @@ TEST(CornerRefiner, EachLatticePositionIsTracedOncePerTile) {
   // Everything refined from the start (min level = max level): a 16x16 image is one tile, so
   // a corner shared by 4 squares, or by 4 pixels, is traced once.
   Scene scene = flat_scene(16, 16, 0.01);
-  scene.fences.push_back(pickets(3, 0.033, 0.05, 0.011, {0.9f, 0.5f, 0.2f}));
+  scene.add(pickets(3, 0.033, 0.05, 0.011, {0.9f, 0.5f, 0.2f}));
   for (int level = 0; level <= 3; ++level) {
     const auto r = render_corners(scene, {.max_level = level, .min_level = level});
     EXPECT_EQ(r.stats.samples, lattice_positions(16, 16, level)) << "level " << level;
@@ -114,7 +116,7 @@ TEST(CornerRefiner, EachLatticePositionIsTracedOncePerTile) {
   }
   // One pixel, as the lecture draws it: never more than its 41 positions at level 2.
   Scene one = flat_scene(1, 1, 0.01);
-  one.fences.push_back(pickets(1, 0.003, 1, 0.004, {0.9f, 0.9f, 0.9f}));
+  one.add(pickets(1, 0.003, 1, 0.004, {0.9f, 0.9f, 0.9f}));
   const auto r = render_corners(one, {.max_level = 2});
   EXPECT_EQ(r.stats.possible_samples, 41u);
   EXPECT_GT(r.stats.samples, 5u);
@@ -163,7 +165,7 @@ constexpr RefinementCriteria none{.contrast = false, .object = false, .signature
 
 TEST(CornerRefiner, ObjectIdSeesAnEdgeColourCannotAndEachCriterionSwitchesOff) {
   Scene scene = flat_scene(32, 8, 0.01);
-  scene.fences.push_back(pickets(1, 0.1, 1, 0.1037, scene.background));  // invisible picket
+  scene.add(pickets(1, 0.1, 1, 0.1037, scene.background));  // invisible picket
   const std::uint64_t initial = render_corners(scene, {.criteria = none}).stats.samples;
   RefinementCriteria object_only{.contrast = false, .object = true, .signature = false};
   RefinementCriteria colour_only{.contrast = true, .object = false, .signature = false};
@@ -180,10 +182,10 @@ TEST(CornerRefiner, TextureSignatureSeesCheckerCellsOfEqualColour) {
   scene.camera.projection =
       PinholeProjection{.position = {0.3, 4, 0.2}, .look_at = {0.3, 0, 0.2}, .up = {0, 0, -1},
                         .fov_degrees = 40};
-  CheckerboardDesc board;
+  Checkerboard board;
   board.check_size = 0.37;
   board.colors = {Color{0.5f, 0.5f, 0.5f}, Color{0.5f, 0.5f, 0.5f}};
-  scene.checkerboards.push_back(board);
+  scene.add(board);
   const std::uint64_t initial = render_corners(scene, {.criteria = none}).stats.samples;
   const RefinementCriteria signature{.contrast = false, .object = false, .signature = true};
   const RefinementCriteria others{.contrast = true, .variance = true, .object = true,
@@ -205,7 +207,7 @@ TEST(CornerRefiner, MissesThinPicketsAsTheGeometryPredictsAndJitterOrAMinimumLev
   constexpr int count = 90;
   constexpr double spacing = 3.37, width = 0.2;
   Scene scene = flat_scene(320, 24, 0.01);
-  scene.fences.push_back(pickets(count, width * 0.01, spacing * 0.01, 0.013, {1, 1, 1}));
+  scene.add(pickets(count, width * 0.01, spacing * 0.01, 0.013, {1, 1, 1}));
   auto missed = [&](const AdaptiveSettings& a) {
     const Image image = render_corners(scene, a).image;
     int misses = 0;
@@ -248,7 +250,9 @@ TEST(ProgressiveRefiner, FollowsTheBlurredSpokesAndBeatsNRooksAtEqualSamples) {
     for (int x = 0; x < 160; ++x) {
       const double r = std::hypot(x + 0.5 - 80, y + 0.5 - 45) / pixels_per_unit;
       const float depth = stats.refinement_map.at(x, y).r;
-      if (r > 1.1) EXPECT_EQ(depth, 0.0f) << x << "," << y;  // background
+      if (r > 1.1) {
+        EXPECT_EQ(depth, 0.0f) << x << "," << y;  // background
+      }
       const float e = exact.at(x, y).r;
       if (e > 0.05f && e < 0.95f) {
         ++blurred;

@@ -4,7 +4,7 @@
 #include "io/image_file.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {

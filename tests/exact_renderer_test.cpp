@@ -1,3 +1,4 @@
+#include "objects/wheel.h"
 #include "render/exact_renderer.h"
 
 #include <gtest/gtest.h>
@@ -9,7 +10,7 @@
 #include "core/error.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -44,7 +45,7 @@ double sum_of(const Image& image) {
   return s;
 }
 
-double wheel_area(const WheelDesc& w) {
+double wheel_area(const Wheel& w) {
   return std::numbers::pi * w.hub_radius * w.hub_radius +
          std::numbers::pi * (w.radius * w.radius - w.rim_inner_radius() * w.rim_inner_radius()) +
          w.spokes * w.spoke_width * (w.spoke_outer_x() - w.hub_radius);
@@ -61,7 +62,7 @@ TEST(ExactRenderer, PixelAreasSumToTheWheelsArea) {
   };
   for (const Spokes s : {Spokes{8, 0.08, 0.15}, Spokes{1, 1.0, 0.01}, Spokes{3, 0.987, 0.3}}) {
     Scene scene = testing::wheel_scene(0.8, 160, 90);
-    WheelDesc& w = scene.wheels[0];
+    Wheel& w = scene.object<Wheel>(0);
     w.spokes = s.count;
     w.spoke_width = s.width;
     w.hub_radius = s.hub_radius;
@@ -76,7 +77,7 @@ TEST(ExactRenderer, PixelAreasSumToTheWheelsArea) {
 // The same wide spokes, turning under an open shutter, against many samples of each pixel.
 TEST(ExactRenderer, WideSpokesAgreeWithManySamples) {
   Scene scene = testing::wheel_scene(1.1, 64, 36);
-  WheelDesc& w = scene.wheels[0];
+  Wheel& w = scene.object<Wheel>(0);
   w.spokes = 3;
   w.spoke_width = 0.987;
   w.hub_radius = 0.3;
@@ -101,7 +102,7 @@ TEST(ExactRenderer, InstantaneousExactIsTheAreaAtThatInstant) {
 TEST(ExactRenderer, TurningByOneSpokeSpacingGivesTheSameOpenShutterFrame) {
   Scene a = testing::wheel_scene(1.1, 64, 36);
   Scene b = a;
-  b.wheels[0].phase_degrees = 360.0 / b.wheels[0].spokes;
+  b.object<Wheel>(0).phase_degrees = 360.0 / b.object<Wheel>(0).spokes;
   const FrameError e = frame_error(exact(a, 360, 2), exact(b, 360, 2));
   EXPECT_LT(std::sqrt(e.mse), 1e-6);
   double worst = 0;
@@ -117,7 +118,7 @@ TEST(ExactRenderer, TurningByOneSpokeSpacingGivesTheSameOpenShutterFrame) {
 // covered for the fraction 2k·asin(w/2ρ)/2π of the time: the quadrature must reproduce that.
 TEST(ExactRenderer, OpenShutterMatchesTheRadialTimeAverage) {
   const Scene scene = testing::wheel_scene(24.0 / 8, 64, 36);
-  const WheelDesc& w = scene.wheels[0];
+  const Wheel& w = scene.object<Wheel>(0);
   const Image image = exact(scene, 360);
   const double pixel = 2.4 / 36, left = -32 * pixel, top = 1.2;
   for (auto [px, py] :
@@ -199,7 +200,7 @@ TEST_P(CrossValidation, ExactAgreesWithHighSampleCounts) {
   Scene scene;
   if (GetParam() == "wheel") {
     scene = testing::wheel_scene(2.2, 64, 36);
-    scene.wheels[0].spoke_color = {0.9f, 0.5f, 0.2f};
+    scene.object<Wheel>(0).spoke_color = {0.9f, 0.5f, 0.2f};
     scene.background = {0.1f, 0.2f, 0.3f};
   } else {
     scene = load_scene(testing::source_path("scenes/picket_fence.toml"));

@@ -6,7 +6,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "scene/scene_loader.h"
+#include "objects/object_kinds.h"
+#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -39,6 +40,22 @@ TEST(FuzzCorpus, EveryInputLoadsOrIsRefusedCleanly) {
     }
   }
   EXPECT_GE(replayed, 8);
+}
+
+// The fuzzer's dictionary knows every object kind's table and every key its reader asks for,
+// so that a new kind or key is fuzzed from the day it exists.
+TEST(FuzzCorpus, TheDictionaryHasEveryObjectKindAndKey) {
+  const std::string dictionary = read_bytes(testing::source_path("fuzz/scene.dict"));
+  for (const ObjectKind& kind : object_kinds()) {
+    EXPECT_NE(dictionary.find("\"[[" + kind.name + "]]\""), std::string::npos) << kind.name;
+    const toml::table empty;
+    TomlReader reader(empty, "dictionary", kind.name);
+    kind.read(reader);
+    EXPECT_GE(reader.asked().size(), 4u) << kind.name;
+    for (const std::string& key : reader.asked()) {
+      EXPECT_NE(dictionary.find("\"" + key + "\""), std::string::npos) << kind.name << "." << key;
+    }
+  }
 }
 
 TEST(FuzzCorpus, NonAsciiIsRefusedOutsideCommentsWithItsPosition) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "objects/wheel.h"
+#include "objects/fence.h"
 #include "render/frame_scene.h"
 #include "render/scene_geometry.h"
 #include "scene/camera.h"
@@ -35,7 +37,7 @@ class WheelGeometry : public ::testing::Test {
   Scene scene = testing::wheel_scene(0.7);
   EmbreeDevice device;
   SceneGeometry geometry{device, scene};
-  const WheelDesc& wheel = scene.wheels[0];
+  const Wheel& wheel = scene.object<Wheel>(0);
   const double mid = 0.5 * (wheel.hub_radius + wheel.spoke_outer_x());
 
   double spoke_x(double angle) const { return mid * std::cos(angle); }
@@ -45,7 +47,7 @@ class WheelGeometry : public ::testing::Test {
 TEST_F(WheelGeometry, ARayThroughASpokeHitsItAndBetweenSpokesHitsBackground) {
   const double t = 0.3;
   const FrameScene frame(geometry, t, t);
-  const double angle = wheel.angle_at(t);
+  const double angle = wheel.angle_at(t, scene.duration());
   const auto spokes = geometry.part("wheel[0].spokes");
   for (int k = 0; k < wheel.spokes; ++k) {
     const double a = angle + 2 * std::numbers::pi * k / wheel.spokes;
@@ -67,7 +69,7 @@ TEST_F(WheelGeometry, HubAndRimAreTheirOwnObjects) {
 
 TEST_F(WheelGeometry, ALaterTimeHasTurnedByExactlyTheSceneRotation) {
   const double t0 = 0.1, t1 = 0.25;
-  const double a0 = wheel.angle_at(t0), a1 = wheel.angle_at(t1);
+  const double a0 = wheel.angle_at(t0, scene.duration()), a1 = wheel.angle_at(t1, scene.duration());
   ASSERT_NEAR(a1 - a0, 2 * std::numbers::pi * 0.7 * 0.15, 1e-12);
   const FrameScene later(geometry, t1, t1);
   const auto spokes = geometry.part("wheel[0].spokes").object_id;
@@ -87,7 +89,7 @@ TEST_F(WheelGeometry, MotionBlurInterpolatesTheRotationAcrossTheShutter) {
   const FrameScene frame(geometry, open, close);
   const auto spokes = geometry.part("wheel[0].spokes").object_id;
   for (double tau : {0.0, 0.25, 0.5, 0.9, 1.0}) {
-    const double a = wheel.angle_at(open + tau * (close - open));
+    const double a = wheel.angle_at(open + tau * (close - open), scene.duration());
     EXPECT_EQ(probe(frame, spoke_x(a), spoke_y(a), tau).object, spokes) << "tau " << tau;
   }
 }
@@ -96,20 +98,20 @@ TEST_F(WheelGeometry, MotionBlurInterpolatesTheRotationAcrossTheShutter) {
 // interpolated angle must follow the quadratic angle curve between them.
 TEST(WheelMotionSteps, FollowAnAcceleratingWheel) {
   Scene scene = testing::wheel_scene(0);
-  scene.wheels[0].speed_start = 0;
-  scene.wheels[0].speed_end = 40;
-  scene.wheels[0].duration = 1;
+  scene.object<Wheel>(0).speed_start = 0;
+  scene.object<Wheel>(0).speed_end = 40;
+  scene.animation.frames = 24;  // one second at 24 fps: the ramp reaches 40 rev/s at t = 1
   EmbreeDevice device;
   SceneGeometry geometry(device, scene);
   const double open = 0.9, close = open + 1.0 / 24;
   const FrameScene frame(geometry, open, close);
-  const WheelDesc& w = scene.wheels[0];
-  const double turned = w.angle_at(close) - w.angle_at(open);
-  EXPECT_GE(frame.wheel_time_steps(0) - 1, std::ceil(turned / (0.5 * std::numbers::pi)));
+  const Wheel& w = scene.object<Wheel>(0);
+  const double turned = w.angle_at(close, scene.duration()) - w.angle_at(open, scene.duration());
+  EXPECT_GE(w.motion_steps(open, close, scene.duration()) - 1, std::ceil(turned / (0.5 * std::numbers::pi)));
   const double mid = 0.5 * (w.hub_radius + w.spoke_outer_x());
   const auto spokes = geometry.part("wheel[0].spokes").object_id;
   for (double tau = 0; tau <= 1.0; tau += 1.0 / 37) {
-    const double a = w.angle_at(open + tau * (close - open));
+    const double a = w.angle_at(open + tau * (close - open), scene.duration());
     EXPECT_EQ(probe(frame, mid * std::cos(a), mid * std::sin(a), tau).object, spokes)
         << "tau " << tau;
   }
@@ -118,14 +120,14 @@ TEST(WheelMotionSteps, FollowAnAcceleratingWheel) {
 TEST(FenceGeometry, PicketsTranslateWithTheirVelocity) {
   Scene scene;
   scene.source = "fence";
-  FenceDesc fence;
+  Fence fence;
   fence.pickets = 4;
   fence.picket_width = 0.1;
   fence.spacing = 0.5;
   fence.origin = {0, 0, 0};
   fence.direction = {1, 0, 0};
   fence.velocity = 2.0;
-  scene.fences.push_back(fence);
+  scene.add(fence);
   EmbreeDevice device;
   SceneGeometry geometry(device, scene);
   const auto pickets = geometry.part("fence[0].pickets").object_id;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "objects/wheel.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
 #include "test_support.h"
@@ -12,7 +13,7 @@ namespace {
 
 // Fraction of the circle of radius rho that the spokes cover: each spoke spans the angles
 // where its rectangle's half-width reaches, ±asin(w / 2ρ).
-double spoke_coverage(const WheelDesc& w, double rho) {
+double spoke_coverage(const Wheel& w, double rho) {
   return w.spokes * 2.0 * std::asin(0.5 * w.spoke_width / rho) / (2.0 * std::numbers::pi);
 }
 
@@ -38,7 +39,7 @@ Image render(const Scene& scene, double shutter_angle, int spp, std::int64_t fra
 // of the reference (no bias), so the bound is 3e-3.
 TEST(MotionBlur, OpenShutterConvergesToTheTimeAveragedCoverage) {
   const Scene scene = testing::wheel_scene(24.0 / 8, 64, 36);
-  const WheelDesc& w = scene.wheels[0];
+  const Wheel& w = scene.object<Wheel>(0);
   const Image image = render(scene, 360, 16384);
 
   const double pixel = 2.4 / 36, left = -0.5 * 64 * pixel, top = 1.2;

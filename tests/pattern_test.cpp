@@ -65,7 +65,9 @@ TEST_P(EveryPattern, PointsLieInTheUnitCube) {
       EXPECT_LT(p.y, 1.0);
       EXPECT_GE(p.t, 0.0);
       EXPECT_LT(p.t, 1.0);
-      if (GetParam().dims == 2) EXPECT_EQ(p.t, 0.0);
+      if (GetParam().dims == 2) {
+        EXPECT_EQ(p.t, 0.0);
+      }
     }
   }
 }

@@ -2,8 +2,9 @@
 
 #include <filesystem>
 
+#include "objects/wheel.h"
 #include "core/error.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -27,7 +28,7 @@ TEST(SceneLoader, EveryShippedSceneLoads) {
     if (entry.path().extension() != ".toml") continue;
     SCOPED_TRACE(entry.path().string());
     const Scene scene = load_scene(entry.path());
-    EXPECT_GT(scene.wheels.size() + scene.fences.size() + scene.checkerboards.size(), 0u);
+    EXPECT_GT(scene.objects.size(), 0u);
     ++count;
   }
   EXPECT_GE(count, 4);
@@ -35,12 +36,12 @@ TEST(SceneLoader, EveryShippedSceneLoads) {
 
 TEST(SceneLoader, ReadsTheWagonWheelRamp) {
   const Scene scene = load_scene(source_path("scenes/wagon_wheel.toml"));
-  ASSERT_EQ(scene.wheels.size(), 1u);
-  const WheelDesc& w = scene.wheels[0];
+  ASSERT_EQ(scene.all<Wheel>().size(), 1u);
+  const Wheel& w = scene.object<Wheel>(0);
   EXPECT_EQ(w.spokes, 8);
   EXPECT_DOUBLE_EQ(w.speed_start, 0.0);
   EXPECT_DOUBLE_EQ(w.speed_end, 7.5);
-  EXPECT_DOUBLE_EQ(w.duration, 5.0);
+  EXPECT_DOUBLE_EQ(scene.duration(), 5.0);
   EXPECT_EQ(scene.animation.frames, 120);
 }
 

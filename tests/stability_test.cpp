@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "objects/wheel.h"
+#include "objects/fence.h"
 #include "analysis/convergence.h"
 #include "analysis/image_metrics.h"
 #include "render/corner_refiner.h"
@@ -12,7 +14,7 @@
 #include "render/frame_renderer.h"
 #include "render/progressive_refiner.h"
 #include "sampling/pattern_factory.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -195,7 +197,7 @@ TEST(Stability, MissedThinPicketsFlickerAndAMinimumLevelStopsIt) {
   scene.camera.projection = OrthographicProjection{.center_x = 0.48, .center_y = 0.04, .height = 0.08};
   scene.background = {0.1f, 0.1f, 0.1f};
   scene.animation = {.fps = 24, .frames = 12};
-  FenceDesc fence;
+  Fence fence;
   fence.pickets = 25;
   fence.picket_width = 0.002;
   fence.spacing = 0.0337;
@@ -203,7 +205,7 @@ TEST(Stability, MissedThinPicketsFlickerAndAMinimumLevelStopsIt) {
   fence.origin = {0.013, -5, 0};
   fence.velocity = 0.0037 * 24;
   fence.color = {1, 1, 1};
-  scene.fences.push_back(fence);
+  scene.add(fence);
   EmbreeDevice device;
   const SceneGeometry geometry(device, scene);
   const BoxFilter box;
@@ -227,7 +229,7 @@ TEST(Stability, NoMethodGivesNaNNegativeOrOutOfRangePixelsAtLowSampleCounts) {
   Loaded wheel("wagon_wheel");
   const Scene& s = wheel.scene;
   float low = s.background.g, high = s.background.g;
-  for (const Color& c : {s.wheels[0].rim_color, s.wheels[0].spoke_color, s.wheels[0].hub_color}) {
+  for (const Color& c : {s.object<Wheel>(0).rim_color, s.object<Wheel>(0).spoke_color, s.object<Wheel>(0).hub_color}) {
     low = std::min({low, c.r, c.g, c.b, s.background.r, s.background.b});
     high = std::max({high, c.r, c.g, c.b, s.background.r, s.background.b});
   }

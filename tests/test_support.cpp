@@ -1,3 +1,4 @@
+#include "objects/wheel.h"
 #include "test_support.h"
 
 #include <sys/wait.h>
@@ -44,14 +45,13 @@ Scene wheel_scene(double speed, int width, int height) {
   scene.camera.projection = OrthographicProjection{.height = 2.4};
   scene.animation = {.fps = 24, .frames = 8};
   scene.background = {0, 0, 0};
-  WheelDesc wheel;
+  Wheel wheel;
   wheel.spoke_width = 0.08;
   wheel.spoke_color = {1, 1, 1};
   wheel.rim_color = {1, 1, 1};
   wheel.hub_color = {1, 1, 1};
   wheel.speed_start = wheel.speed_end = speed;
-  wheel.duration = scene.animation.frames / scene.animation.fps;
-  scene.wheels.push_back(wheel);
+  scene.add(wheel);
   return scene;
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "objects/wheel.h"
 #include "core/srgb.h"
 #include "io/make_sink.h"
 #include "io/video_reader.h"
@@ -18,7 +19,7 @@ namespace {
 // Renders `frames` frames of a small wheel into `path` and returns them.
 std::vector<Image> render_video(const std::string& path, int frames, int width, int height) {
   Scene scene = testing::wheel_scene(0.9, width, height);
-  scene.wheels[0].spoke_color = {0.9f, 0.3f, 0.1f};
+  scene.object<Wheel>(0).spoke_color = {0.9f, 0.3f, 0.1f};
   scene.background = {0.1f, 0.2f, 0.6f};
   EmbreeDevice device;
   SceneGeometry geometry(device, scene);
@@ -62,7 +63,9 @@ void expect_stream_as_asked(const Decoded& d, int frames, int width, int height,
     EXPECT_EQ(d.frames[i].image.width, width);
     EXPECT_EQ(d.frames[i].image.height, height);
     EXPECT_NEAR(d.frames[i].seconds - d.frames[0].seconds, i / 24.0, tick) << "frame " << i;
-    if (i > 0) EXPECT_GT(d.frames[i].seconds, d.frames[i - 1].seconds);
+    if (i > 0) {
+      EXPECT_GT(d.frames[i].seconds, d.frames[i - 1].seconds);
+    }
   }
 }
 

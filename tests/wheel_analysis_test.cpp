@@ -6,13 +6,14 @@
 #include <numbers>
 #include <sstream>
 
+#include "objects/wheel.h"
 #include "analysis/fence_analyser.h"
 #include "analysis/temporal_alias.h"
 #include "analysis/wheel_analyser.h"
 #include "render/exact_renderer.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -86,7 +87,7 @@ Measured measure(double speed, double open, double close, ShutterShape shape, in
   FrameRenderer renderer(geometry, *pattern, box,
                          {.width = 160, .height = 90, .samples_per_pixel = spp, .seed = 1,
                           .shutter = Shutter(open, close, shape)});
-  const WheelDesc& w = scene.wheels[0];
+  const Wheel& w = scene.object<Wheel>(0);
   const double scale = 90 / 2.4;
   WheelTracker tracker({.center_x = 80, .center_y = 45, .inner_radius = 1.3 * w.hub_radius * scale,
                         .outer_radius = 0.9 * w.spoke_outer_x() * scale, .spokes = w.spokes},
@@ -154,7 +155,9 @@ TEST(FenceAnalyser, RecoversAShiftAndMeasuresFlicker) {
   FenceTracker tracker({.x0 = 0, .y0 = 0, .x1 = 120, .y1 = 20, .period = 12});
   for (int f = 0; f < 4; ++f) {
     const FenceMotion m = tracker.add(stripes(1.5 * f));
-    if (f > 0) EXPECT_NEAR(*m.apparent_shift, 1.5, 1e-6);
+    if (f > 0) {
+      EXPECT_NEAR(*m.apparent_shift, 1.5, 1e-6);
+    }
   }
   EXPECT_LT(tracker.flicker(), 1e-6);  // whole periods in the window: a steady mean
 }

@@ -7,6 +7,7 @@
 
 #include "core/luminance.h"
 #include "core/error.h"
+#include "objects/wheel.h"
 #include "scene/camera.h"
 
 namespace shutter {
@@ -69,14 +70,15 @@ double contrast_db(double contrast) {
 }
 
 WheelRing ring_for_wheel(const Scene& scene, std::size_t index, int width, int height) {
-  if (index >= scene.wheels.size()) {
+  const auto wheels = scene.all<Wheel>();
+  if (index >= wheels.size()) {
     throw InputError(scene.source + ": has no wheel[" + std::to_string(index) + "]");
   }
   const Camera camera(scene.camera, width, height);
   if (!camera.orthographic()) {
     throw InputError(scene.source + ": finding a wheel needs an orthographic camera");
   }
-  const WheelDesc& w = scene.wheels[index];
+  const Wheel& w = *wheels[index];
   const Point2 centre = camera.project({w.center_x, w.center_y, 0}, 0);
   const double scale = camera.pixels_per_unit();
   return {.center_x = centre.x,

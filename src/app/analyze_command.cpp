@@ -9,7 +9,8 @@
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/whole_file.h"
-#include "scene/scene_loader.h"
+#include "objects/wheel.h"
+#include "objects/scene_loader.h"
 
 namespace shutter {
 
@@ -63,8 +64,8 @@ void run_wheel(const AnalyzeOptions& o) {
       // The speed in the middle of the step from the previous frame, where the step is measured
       // (at the frame itself for the first).
       const double t = (static_cast<double>(frame) - (m.apparent_speed ? 0.5 : 0.0)) / fps;
-      const WheelDesc& w = scene->wheels[o.wheel];
-      const double speed = w.speed_at(t);
+      const Wheel& w = *scene->all<Wheel>().at(o.wheel);
+      const double speed = w.speed_at(t, scene->duration());
       truth = std::to_string(speed);
       predicted = std::to_string(apparent_wheel_speed(speed, w.spokes, fps));
     }

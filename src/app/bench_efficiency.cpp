@@ -14,7 +14,7 @@
 #include "render/bare_trace_loop.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 
 namespace shutter {
 

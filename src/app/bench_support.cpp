@@ -12,7 +12,7 @@
 #include "io/image_file.h"
 #include "render/exact_renderer.h"
 #include "render/integrator_registry.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 
 namespace shutter {
 

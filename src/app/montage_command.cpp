@@ -12,7 +12,8 @@
 #include "io/frame_source.h"
 #include "io/make_sink.h"
 #include "io/text_overlay.h"
-#include "scene/scene_loader.h"
+#include "objects/wheel.h"
+#include "objects/scene_loader.h"
 
 namespace shutter {
 
@@ -63,9 +64,9 @@ class Readout {
                       scene_.animation.fps);
     }
     const WheelMotion m = tracker->add(image);
-    const WheelDesc& w = scene_.wheels[0];
+    const Wheel& w = scene_.object<Wheel>(0);
     const double fps = scene_.animation.fps;
-    const double speed = w.speed_at(static_cast<double>(frame) / fps);
+    const double speed = w.speed_at(static_cast<double>(frame) / fps, scene_.duration());
     char text[128];
     if (m.apparent_speed) {
       std::snprintf(text, sizeof text, "true %+.2f rev/s   seen %+.2f rev/s   spokes %+.0f dB",

@@ -22,7 +22,7 @@
 #include "render/integrator_registry.h"
 #include "render/scene_geometry.h"
 #include "sampling/pattern_factory.h"
-#include "scene/scene_loader.h"
+#include "objects/scene_loader.h"
 
 namespace shutter {
 

@@ -11,14 +11,14 @@
 
 namespace shutter {
 
-// The `exact` integrator of DESIGN §4, the reference of every error figure: for each pixel,
-// the exact area of every flat part inside the pixel's box-filter square (disk–box areas for
-// hubs and rims, clipped convex polygons for spokes and pickets), integrated over the shutter,
-// weighted by its shape, by adaptive Simpson quadrature to `tolerance` per moving part.
-// Parts never overlap, so a pixel is the background plus Σ (colour − background) · coverage.
+// The `exact` integrator, the reference of every error figure: for each pixel, the exact area
+// of every flat part inside the pixel's box-filter square, integrated over the shutter and
+// weighted by its shape, by adaptive Simpson quadrature to `tolerance` per moving part. Parts
+// never overlap, so a pixel is the background plus Σ (colour − background) · coverage, and
+// each object supplies its own coverage (SceneObject::exact).
 //
-// It does wheels and fences under the orthographic camera and fences (polygons) under the
-// pinhole camera, with a box filter of any radius. Anything else is refused, with the reason.
+// A box filter of any radius; each object says which cameras it can be integrated under. Any
+// other setup is refused, with the reason.
 class ExactRenderer final : public FrameIntegrator {
  public:
   ExactRenderer(const Scene& scene, int width, int height, const Shutter& shutter,
@@ -26,7 +26,8 @@ class ExactRenderer final : public FrameIntegrator {
 
   Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
-  // Why the scene or options cannot be rendered exactly, or "" if they can.
+  // Why the scene or options cannot be rendered exactly, and what to do instead; "" if they
+  // can.
   static std::string unsupported(const Scene& scene, const PixelFilter& filter);
 
  private:

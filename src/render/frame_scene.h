@@ -10,9 +10,9 @@
 namespace shutter {
 
 // The scene as Embree sees it during one frame's shutter interval [open, close] (seconds):
-// ray time 0 is the opening, 1 the closing. Wheels turn by instance motion blur with
-// quaternion steps, fences translate with two matrix steps (exact for their linear motion).
-// Building one takes well under a millisecond, so every frame gets its own.
+// ray time 0 is the opening, 1 the closing. The render's static meshes, plus whatever each
+// object moves in the interval, as instances with motion steps. Building one takes well
+// under a millisecond, so every frame gets its own.
 class FrameScene {
  public:
   FrameScene(const SceneGeometry& geometry, double open, double close);
@@ -20,23 +20,24 @@ class FrameScene {
   FrameScene(const FrameScene&) = delete;
   FrameScene& operator=(const FrameScene&) = delete;
 
+  // For objects adding their motion: the render's geometry (its device and scene), and an
+  // instance to attach as `part`, which this scene then owns.
+  const SceneGeometry& geometry() const { return geometry_; }
+  void attach(RTCGeometry instance, std::size_t part);
+
   // Intersects a packet of 16 rays; `valid` holds -1 for active lanes, 0 for the others.
   void intersect(const int* valid, RTCRayHit16& rays) const;
   // The value of lane `lane` after intersect(), written in place: returned by value, the
-  // 24-byte struct is stored field by field and reloaded whole, a store-forwarding stall that
-  // cost the pattern integrator 15% of its speed.
+  // 24-byte struct is stored field by field and reloaded whole, a store-forwarding stall on
+  // the adaptive integrators' hot path.
   void shade(const RTCRayHit16& rays, int lane, SampleValue& value) const;
   // Only the colour of lane `lane`: all the pattern integrator needs, inline because it is
   // asked once per sample.
   Color color(const RTCRayHit16& rays, int lane) const {
     const Part* part = part_hit(rays, lane);
     if (!part) return background_;
-    return part->kind == PartKind::Checker ? part->checker_colors[checker_parity(*part, rays, lane)]
-                                           : part->color;
+    return part->varies ? part->hits->color(rays, lane) : part->color;
   }
-
-  // Motion steps Embree interpolates for wheel `index` in this frame.
-  int wheel_time_steps(std::size_t index) const { return wheel_steps_[index]; }
 
  private:
   // The part lane `lane` hit, or null for the background.
@@ -46,18 +47,12 @@ class FrameScene {
     const unsigned inst = rays.hit.instID[0][lane];
     return &parts_[part_of_geometry_[inst != RTC_INVALID_GEOMETRY_ID ? inst : geom]];
   }
-  // Which colour of a checker plane lane `lane` hit: 0 or 1.
-  static std::uint32_t checker_parity(const Part& checker, const RTCRayHit16& rays, int lane);
-  void add_wheel(std::size_t index, double open, double close);
-  void add_fence(std::size_t index, double open, double close);
-  unsigned attach(RTCGeometry geometry, std::size_t part);
 
   const SceneGeometry& geometry_;
   const std::vector<Part>& parts_;
   Color background_;
   RTCScene scene_;
   std::vector<std::size_t> part_of_geometry_;  // indexed by top-level geomID
-  std::vector<int> wheel_steps_;
 };
 
 }  // namespace shutter

@@ -62,12 +62,9 @@ const NamedTable<IntegratorEntry>& integrators() {
         .help = "analytic areas, the reference of every error figure",
         .uses_pattern = false,
         .unsupported =
-            [](const IntegratorSetup& s) -> std::string {
-          const std::string why = ExactRenderer::unsupported(s.geometry.scene(), s.filter);
-          if (why.empty()) return why;
-          return why + ". For a reference, render it with many samples instead, e.g. "
-                       "--pattern sobol --spp 65536";
-        },
+            [](const IntegratorSetup& s) {
+              return ExactRenderer::unsupported(s.geometry.scene(), s.filter);
+            },
         .make = [](const IntegratorSetup& s) {
           return std::make_unique<ExactRenderer>(s.geometry.scene(), s.settings.width,
                                                  s.settings.height, s.settings.shutter, s.filter,

@@ -2,32 +2,22 @@
 
 #include <embree3/rtcore.h>
 
-#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "core/color.h"
 #include "render/embree_device.h"
+#include "render/mesh.h"
+#include "render/object_geometry.h"
+#include "render/part.h"
 #include "scene/scene.h"
 
 namespace shutter {
 
-// How a part turns an Embree hit into a sample's colour and signature.
-enum class PartKind { Solid, Spokes, Pickets, Checker };
-
-struct Part {
-  std::string name;  // "wheel[0].spokes", for messages and tests
-  PartKind kind = PartKind::Solid;
-  std::uint32_t object_id = 0;  // 1-based; 0 is the background
-  Color color;
-  std::array<Color, 2> checker_colors{};
-  double check_size = 1;
-  double elevation = 0;
-};
-
 // The Embree geometry of a scene that does not change from frame to frame: static meshes
 // (hubs, rims, checker planes) and the object-space scenes that moving parts instance (spokes,
-// pickets). Built once per render; FrameScene adds each frame's motion on top.
+// pickets), built once per render by the objects themselves; FrameScene asks each object's
+// geometry to add its motion every frame.
 class SceneGeometry {
  public:
   SceneGeometry(const EmbreeDevice& device, const Scene& scene);
@@ -47,26 +37,37 @@ class SceneGeometry {
   };
   // Static meshes, attached to every frame's top scene in this order.
   const std::vector<Attached>& static_geometry() const { return static_; }
-  // Object-space scenes for each wheel's spokes and each fence's pickets.
-  RTCScene spokes_scene(std::size_t wheel) const { return spokes_[wheel]; }
-  std::size_t spokes_part(std::size_t wheel) const { return spokes_part_[wheel]; }
-  RTCScene pickets_scene(std::size_t fence) const { return pickets_[fence]; }
-  std::size_t pickets_part(std::size_t fence) const { return pickets_part_[fence]; }
+  // What each object moves, in the scene's order (objects that do not move have none).
+  const std::vector<std::unique_ptr<ObjectGeometry>>& moving() const { return moving_; }
 
  private:
-  std::size_t add_part(Part part);
-  RTCGeometry mesh(const std::vector<float>& vertices, const std::vector<unsigned>& triangles);
-  RTCScene object_scene(RTCGeometry geometry);
-  void add_wheel(std::size_t index, const WheelDesc& wheel);
-  void add_fence(std::size_t index, const FenceDesc& fence);
-  void add_checkerboard(std::size_t index, const CheckerboardDesc& board);
+  friend class GeometryBuilder;
 
   const EmbreeDevice& device_;
   const Scene& scene_;
   std::vector<Part> parts_;
   std::vector<Attached> static_;
-  std::vector<RTCScene> spokes_, pickets_;
-  std::vector<std::size_t> spokes_part_, pickets_part_;
+  std::vector<RTCScene> object_scenes_;
+  std::vector<std::unique_ptr<ObjectGeometry>> moving_;
+};
+
+// What an object's build() may do to the render's geometry.
+class GeometryBuilder {
+ public:
+  explicit GeometryBuilder(SceneGeometry& geometry) : g_(geometry) {}
+
+  // Adds a part with the next object id; returns its index.
+  std::size_t add_part(Part part);
+  // A mesh attached as `part` to every frame's scene, where it stays.
+  void add_static(const Mesh& mesh, std::size_t part);
+  // A scene of its own holding the mesh, for each frame to instance with motion; owned by the
+  // render's geometry.
+  RTCScene object_scene(const Mesh& mesh);
+
+ private:
+  RTCGeometry committed(const Mesh& mesh);
+
+  SceneGeometry& g_;
 };
 
 }  // namespace shutter

@@ -49,10 +49,13 @@ std::unique_ptr<Pattern> randomized(const PatternSpec& spec, int dims) {
   return construct(dims, randomization(spec));
 }
 
-// The stratified patterns, by how far each point may stray from its stratum's centre.
-template <double jitter>
-std::unique_ptr<Pattern> stratified(const PatternSpec& spec, int dims) {
-  return std::make_unique<StratifiedPattern>(spec.name, dims, jitter);
+// The stratified patterns without a parameter: no jitter, and jitter over the whole stratum.
+std::unique_ptr<Pattern> make_regular(const PatternSpec& spec, int dims) {
+  return std::make_unique<StratifiedPattern>(spec.name, dims, 0.0);
+}
+
+std::unique_ptr<Pattern> make_jittered(const PatternSpec& spec, int dims) {
+  return std::make_unique<StratifiedPattern>(spec.name, dims, 1.0);
 }
 
 template <class P>
@@ -65,9 +68,9 @@ std::unique_ptr<Pattern> plain(const PatternSpec&, int dims) {
 const NamedTable<PatternEntry>& patterns() {
   static const NamedTable<PatternEntry> table(
       "--pattern",
-      {{"regular", "one point at the centre of each stratum", stratified<0.0>},
+      {{"regular", "one point at the centre of each stratum", make_regular},
        {"random", "independent uniform points", plain<RandomPattern>},
-       {"jittered", "one uniform point in each stratum", stratified<1.0>},
+       {"jittered", "one uniform point in each stratum", make_jittered},
        {"semi-jittered", "jitter of --jitter-extent of the stratum", make_semi_jittered},
        {"n-rooks", "one point in each row and column (Latin hypercube)", plain<NRooksPattern>},
        {"multi-jittered", "jittered and n-rooks at once", plain<MultiJitteredPattern>},

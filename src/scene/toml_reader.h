@@ -37,6 +37,8 @@ class TomlReader {
 
   // Throws for the first key of the table that no accessor asked for.
   void finish() const;
+  // The keys asked for so far: after a reader has read a table, every key the table may have.
+  const std::set<std::string>& asked() const { return asked_; }
 
   // An error located at `key` (or at the table itself when the key is absent).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;

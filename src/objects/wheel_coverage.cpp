@@ -1,0 +1,137 @@
+// The wheel's exact coverage: disk–box areas for the hub and rim, clipped convex polygons for
+// the spokes, each integrated over the exposure.
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "objects/wheel.h"
+#include "render/exact_frame.h"
+
+namespace shutter {
+
+namespace {
+
+constexpr double two_pi = 2 * std::numbers::pi;
+
+// Spoke `index` of a wheel turned to `angle`, on the film.
+std::array<Point2, 4> spoke_on_film(const Wheel& w, double angle, int index, const Camera& film,
+                                    double time) {
+  const double a = angle + two_pi * index / w.spokes;
+  const double c = std::cos(a), s = std::sin(a), half = 0.5 * w.spoke_width;
+  const double x0 = w.hub_radius, x1 = w.spoke_outer_x();
+  auto at = [&](double x, double y) {
+    return film.project({w.center_x + c * x - s * y, w.center_y + s * x + c * y, 0}, time);
+  };
+  return {at(x0, -half), at(x1, -half), at(x1, half), at(x0, half)};
+}
+
+double wrap_angle(double a) {
+  a = std::fmod(a, two_pi);
+  if (a > std::numbers::pi) a -= two_pi;
+  if (a < -std::numbers::pi) a += two_pi;
+  return a;
+}
+
+class WheelCoverage final : public ExactCoverage {
+ public:
+  WheelCoverage(const Wheel& wheel, const ExactFrame& frame) : w_(wheel), f_(frame) {}
+
+  void add(const FilmPixel& pixel, Color& value) const override {
+    add_hub_and_rim(pixel, value);
+    add_spokes(pixel, value);
+  }
+
+ private:
+  // Hub and rim look the same however the wheel turns; only a moving camera moves them.
+  void add_hub_and_rim(const FilmPixel& pixel, Color& value) const {
+    auto circles = [&](double t) {
+      const Point2 c = f_.film.project({w_.center_x, w_.center_y, 0}, t);
+      const double s = f_.film.pixels_per_unit();
+      return std::array<double, 3>{disk_box_area(c.x, c.y, w_.hub_radius * s, pixel.box),
+                                   disk_box_area(c.x, c.y, w_.radius * s, pixel.box),
+                                   disk_box_area(c.x, c.y, w_.rim_inner_radius() * s, pixel.box)};
+    };
+    if (f_.camera_speed == 0) {
+      const auto a = circles(f_.open);
+      f_.add(value, w_.hub_color, a[0] / pixel.area);
+      f_.add(value, w_.rim_color, (a[1] - a[2]) / pixel.area);
+      return;
+    }
+    const double motion = f_.camera_speed * f_.span() * f_.film.pixels_per_unit();
+    auto hub = [&](double t) { return circles(t)[0]; };
+    auto rim = [&](double t) {
+      const auto a = circles(t);
+      return a[1] - a[2];
+    };
+    f_.add(value, w_.hub_color, f_.over_shutter(hub, motion, f_.tolerance) / pixel.area);
+    f_.add(value, w_.rim_color, f_.over_shutter(rim, motion, f_.tolerance) / pixel.area);
+  }
+
+  // Only the spokes whose angle comes near the pixel's, as seen from the wheel centre.
+  void add_spokes(const FilmPixel& pixel, Color& value) const {
+    const Point2 centre = f_.film.project({w_.center_x, w_.center_y, 0}, f_.open);
+    const double s = f_.film.pixels_per_unit();
+    const double camera_motion = f_.camera_speed * f_.span() * s;
+    const double dx = pixel.x + 0.5 - centre.x, dy = centre.y - (pixel.y + 0.5);  // y up
+    const double rho = std::hypot(dx, dy), reach = f_.radius * std::numbers::sqrt2 + camera_motion;
+    // A spoke's farthest points are its outer corners, on the rim's inner circle: for a wide
+    // spoke well beyond spoke_outer_x, its distance along the axis.
+    if (rho - reach > w_.rim_inner_radius() * s || rho + reach < w_.hub_radius * s) return;
+    const double pixel_angle = std::atan2(dy, dx);
+    const double nearest = std::max(rho - reach, 0.5 * w_.spoke_width * s);
+    const double window =
+        (rho <= reach ? std::numbers::pi : std::asin(std::min(1.0, reach / rho))) +
+        std::asin(std::min(1.0, 0.5 * w_.spoke_width * s / nearest));
+    auto spokes = [&](double t) {
+      return spoke_area(pixel.box, w_.angle_at(t, f_.duration), pixel_angle, window, t);
+    };
+    const double fastest = std::max(std::abs(w_.angular_speed_at(f_.open, f_.duration)),
+                                    std::abs(w_.angular_speed_at(f_.close, f_.duration)));
+    const double motion = fastest * f_.span() * (rho + reach) + camera_motion;
+    const double feature = std::min(1.0, w_.spoke_width * s);
+    f_.add(value, w_.spoke_color,
+           f_.over_shutter(spokes, motion / feature, f_.tolerance) / pixel.area);
+  }
+
+  // The spokes' area inside the box with the wheel turned to `angle`: all of them when the
+  // window is a half turn or more, else the spoke nearest the pixel's angle and its
+  // neighbours while they are within the window.
+  double spoke_area(const Box2& box, double angle, double pixel_angle, double window,
+                    double t) const {
+    double area = 0;
+    if (window >= std::numbers::pi) {
+      for (int i = 0; i < w_.spokes; ++i) {
+        area += convex_polygon_box_area(spoke_on_film(w_, angle, i, f_.film, t), box);
+      }
+      return area;
+    }
+    const double spacing = two_pi / w_.spokes;
+    const double offset = wrap_angle(pixel_angle - angle);
+    const int nearest_spoke = static_cast<int>(std::lround(offset / spacing));
+    for (int step = 0; 2 * step <= w_.spokes; ++step) {
+      bool any = false;
+      for (int sign : {1, -1}) {
+        // Each spoke once: step 0, and the one opposite when the count is even.
+        if (sign < 0 && (step == 0 || 2 * step == w_.spokes)) continue;
+        const int i = nearest_spoke + sign * step;
+        if (std::abs(wrap_angle(offset - i * spacing)) > window) continue;
+        any = true;
+        const int spoke = ((i % w_.spokes) + w_.spokes) % w_.spokes;
+        area += convex_polygon_box_area(spoke_on_film(w_, angle, spoke, f_.film, t), box);
+      }
+      if (!any && step > 0) break;
+    }
+    return area;
+  }
+
+  const Wheel& w_;
+  const ExactFrame& f_;
+};
+
+}  // namespace
+
+std::unique_ptr<ExactCoverage> Wheel::exact(const ExactFrame& frame) const {
+  return std::make_unique<WheelCoverage>(*this, frame);
+}
+
+}  // namespace shutter

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/color.h"
+#include "filter/shutter.h"
+#include "render/adaptive_simpson.h"
+#include "render/exact_area.h"
+#include "scene/camera.h"
+
+namespace shutter {
+
+// One pixel as the exact integrator sees it: its index and its box-filter square on the film.
+struct FilmPixel {
+  int x, y;
+  Box2 box;
+  double area;
+};
+
+// One frame's exposure as the exact integrator sees it, and the two things every object's
+// exact coverage does with it: integrate a coverage over the shutter, and add a part's
+// coverage to a pixel.
+struct ExactFrame {
+  const Camera& film;
+  const Shutter& shutter;
+  double open, close;   // seconds
+  double duration;      // the animation's, over which speed ramps run
+  double radius;        // of the box filter, in pixels
+  double tolerance;     // absolute, per pixel and moving part
+  double camera_speed;  // world units per second
+  Color background;
+
+  double span() const { return close - open; }
+
+  // ∫ coverage(t) over the exposure, weighted by the shutter's shape. `crossings` is how far
+  // the part moves across the film during the exposure, in units of the smaller of a pixel and
+  // the part's own width: the scale of the kinks in coverage(t). Panels of a quarter of that:
+  // with half, five nodes could straddle an edge's entry and fit a quadratic by chance.
+  template <class Coverage>
+  double over_shutter(Coverage&& coverage, double crossings, double part_tolerance) const {
+    if (shutter.instantaneous()) return coverage(open);
+    const int panels = static_cast<int>(std::clamp(std::ceil(4 * crossings), 2.0, 32768.0));
+    return integrate_adaptive(
+        [&](double x) {
+          const double d = shutter.density(x);
+          return d > 0 ? d * coverage(open + x * span()) : 0.0;
+        },
+        0.0, 1.0, part_tolerance, panels);
+  }
+
+  // A part of `color` covering `fraction` of a pixel replaces that much of the background.
+  void add(Color& value, Color color, double fraction) const {
+    value += (color - background) * static_cast<float>(fraction);
+  }
+};
+
+// An object's exact coverage of the film during one frame's exposure: what it adds to each
+// pixel, part by part. Made once per frame (what it precomputes is shared by every pixel)
+// and then asked from many threads at once.
+class ExactCoverage {
+ public:
+  virtual ~ExactCoverage() = default;
+  virtual void add(const FilmPixel& pixel, Color& value) const = 0;
+};
+
+}  // namespace shutter

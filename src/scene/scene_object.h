@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace shutter {
+
+struct CameraDesc;
+class GeometryBuilder;
+class ObjectGeometry;
+class ExactCoverage;
+struct ExactFrame;
+
+// One object of a scene, and everything the renderer asks of its kind: its Embree geometry and
+// motion, how its hits shade, and its exact coverage of the film where it has one. The
+// renderer never asks which kind an object is. Each kind is one file under objects/ and one
+// line of objects/object_kinds.cpp, which also reads it from its scene-file table.
+class SceneObject {
+ public:
+  virtual ~SceneObject() = default;
+  virtual std::unique_ptr<SceneObject> clone() const = 0;
+
+  // The kind's name, as its scene-file table is called: "wheel".
+  virtual std::string_view kind() const = 0;
+
+  // Adds the object's parts and meshes to a render's geometry, naming them after `label`
+  // ("wheel[0]"); what it returns adds the object's motion to each frame's scene.
+  virtual std::unique_ptr<ObjectGeometry> build(GeometryBuilder& builder,
+                                                const std::string& label) const = 0;
+
+  // Why the exact integrator cannot integrate it as seen by this camera, or "" when it can.
+  virtual std::string exact_unsupported(const CameraDesc& camera) const = 0;
+  // Its coverage of the film during one frame's exposure; only asked when exact_unsupported()
+  // is "".
+  virtual std::unique_ptr<ExactCoverage> exact(const ExactFrame& frame) const = 0;
+};
+
+}  // namespace shutter
