@@ -12,6 +12,25 @@ endif()
 option(SHUTTER_BUILD_TESTS "Build the unit tests" ON)
 option(SHUTTER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(SHUTTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(SHUTTER_WERROR "Treat compiler warnings as errors" OFF)
+option(SHUTTER_DCHECKS "Check internal preconditions (SHUTTER_DCHECK); on in Debug builds" OFF)
+if(SHUTTER_DCHECKS OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_compile_definitions(SHUTTER_DCHECKS)
+endif()
+set(SHUTTER_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
+    "Folder holding DejaVuSans.ttf, for the labels of montages and demos")
+
+include(GNUInstallDirs)
+
+# The same warnings on every target: library, executable, tests, benchmarks and fuzzer.
+# -Wno-psabi: GCC notes that a 64-byte vector passed by value changes the ABI without AVX-512;
+# sampling/point_lanes.h's vectors live only in inlined code, so no ABI is ever involved.
+function(shutter_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                         -Wno-missing-field-initializers
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>
+                         $<$<BOOL:${SHUTTER_WERROR}>:-Werror>)
+endfunction()
 
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
@@ -38,3 +57,6 @@ if(SHUTTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shutter/scenes)
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})

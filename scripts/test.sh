@@ -5,10 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
-scripts/build.sh
+scripts/build.sh -DSHUTTER_WERROR=ON
 ctest --preset release -j "$(nproc)"
 
-cmake --preset sanitize >/dev/null
+cmake --preset sanitize -DSHUTTER_WERROR=ON >/dev/null
 cmake --build --preset sanitize -j "$(nproc)"
 ctest --preset sanitize -j "$(nproc)"
 

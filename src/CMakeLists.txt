@@ -1,20 +1,48 @@
-# One static library; the folders are its modules, the executable is a thin shell over app/.
-file(GLOB_RECURSE SHUTTER_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER SHUTTER_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
+# One static library per module, linked in layers (docs/design.md):
+#   core <- sampling, filter, scene <- render <- objects <- anim, io, analysis <- app
+# A module's sources are every .cpp in its folder; the executable is a thin shell over app/.
+function(shutter_module name)
+  cmake_parse_arguments(MODULE "" "" "DEPENDS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX ".*/app/main\\.cpp$")
+  add_library(shutter_${name} STATIC ${sources})
+  target_include_directories(shutter_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(shutter_${name} PUBLIC ${MODULE_DEPENDS})
+  shutter_warnings(shutter_${name})
+endfunction()
 
-add_library(shutter_lib STATIC ${SHUTTER_SOURCES})
-target_include_directories(shutter_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# -Wno-psabi: GCC notes that a 64-byte vector passed by value changes the ABI without AVX-512;
-# sampling/point_lanes.h's vectors live only in inlined code, so no ABI is ever involved.
-target_compile_options(shutter_lib PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers
-                       -Wno-psabi)
-target_compile_definitions(shutter_lib PUBLIC
-  SHUTTER_VERSION="${PROJECT_VERSION}"
-  SHUTTER_FONT_DIR="/usr/share/fonts/truetype/dejavu")
-target_link_libraries(shutter_lib PUBLIC
-  embree TBB::tbb PkgConfig::OIIO tomlplusplus::tomlplusplus
-  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::LIBAV)
+# toml++ is a compiled library on Debian; the fuzzer compiles it into the scene module instead,
+# header-only, so that its parser is instrumented for coverage too.
+if(SHUTTER_BUILD_FUZZERS)
+  get_target_property(SHUTTER_TOML_INCLUDES tomlplusplus::tomlplusplus
+                      INTERFACE_INCLUDE_DIRECTORIES)
+  add_library(shutter_toml INTERFACE)
+  target_include_directories(shutter_toml INTERFACE ${SHUTTER_TOML_INCLUDES})
+  target_compile_definitions(shutter_toml INTERFACE TOML_HEADER_ONLY=1)
+else()
+  add_library(shutter_toml INTERFACE)
+  target_link_libraries(shutter_toml INTERFACE tomlplusplus::tomlplusplus)
+endif()
+
+shutter_module(core)
+shutter_module(sampling DEPENDS shutter_core)
+shutter_module(filter DEPENDS shutter_core)
+shutter_module(scene DEPENDS shutter_core shutter_toml)
+shutter_module(render DEPENDS shutter_sampling shutter_filter shutter_scene embree TBB::tbb)
+shutter_module(objects DEPENDS shutter_render)
+shutter_module(io DEPENDS shutter_core PkgConfig::OIIO PkgConfig::LIBAV)
+shutter_module(anim DEPENDS shutter_render shutter_io)
+shutter_module(analysis DEPENDS shutter_objects)
+shutter_module(app DEPENDS shutter_anim shutter_analysis shutter_io shutter_objects
+               CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+target_compile_definitions(shutter_app PRIVATE SHUTTER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(shutter_io PRIVATE SHUTTER_FONT_DIR="${SHUTTER_FONT_DIR}")
+
+# Everything, for the tests, benchmarks and fuzzer.
+add_library(shutter_lib INTERFACE)
+target_link_libraries(shutter_lib INTERFACE shutter_app)
 
 add_executable(shutter app/main.cpp)
-target_link_libraries(shutter PRIVATE shutter_lib)
+target_link_libraries(shutter PRIVATE shutter_app)
+shutter_warnings(shutter)
+install(TARGETS shutter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

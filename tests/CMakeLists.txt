@@ -4,6 +4,7 @@ include(GoogleTest)
 file(GLOB SHUTTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(shutter_tests ${SHUTTER_TEST_SOURCES})
 target_link_libraries(shutter_tests PRIVATE shutter_lib GTest::gtest GTest::gtest_main)
+shutter_warnings(shutter_tests)
 target_compile_definitions(shutter_tests PRIVATE
   SHUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHUTTER_BINARY="$<TARGET_FILE:shutter>")
@@ -17,3 +18,7 @@ add_test(NAME Slurm.ArrayEqualsASingleProcess
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ArrayEqualsASingleProcess PROPERTIES
   SKIP_RETURN_CODE 77 LABELS slurm RUN_SERIAL TRUE TIMEOUT 300)
+
+add_test(NAME Install.PutsShutterItsScenesAndLicenceInAPrefix
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(Install.PutsShutterItsScenesAndLicenceInAPrefix PROPERTIES TIMEOUT 120)

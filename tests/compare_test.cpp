@@ -84,7 +84,7 @@ TEST(Compare, ANonFinitePixelInEitherInputFailsTheComparison) {
   }
   write_image(dir / "good.exr", ramp(16, 8, 0));
   write_image(dir / "nan.exr", nan);
-  for (const std::string& gate : {"", " --max-rmse 1"}) {
+  for (const std::string gate : {"", " --max-rmse 1"}) {
     auto r = testing::run_shutter("compare " + (dir / "nan.exr") + " " + (dir / "good.exr") + gate);
     EXPECT_EQ(r.status, 3) << r.output;
     EXPECT_NE(r.output.find("has 128 and"), std::string::npos) << r.output;

@@ -32,8 +32,12 @@ TEST(Srgb, EncodingRoundsToTheNearestCodeOnTheCurve) {
     const int code = linear_to_srgb8(linear);
     // Thresholds are kept as floats: allow their rounding, half a float ulp at 1.
     const double slack = 3e-8;
-    if (code > 0) ASSERT_GE(linear, decode((code - 0.5) / 255) - slack) << linear;
-    if (code < 255) ASSERT_LT(linear, decode((code + 0.5) / 255) + slack) << linear;
+    if (code > 0) {
+      ASSERT_GE(linear, decode((code - 0.5) / 255) - slack) << linear;
+    }
+    if (code < 255) {
+      ASSERT_LT(linear, decode((code + 0.5) / 255) + slack) << linear;
+    }
     ++checked;
   }
   EXPECT_GT(checked, 10'000'000);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/dcheck.h"
 
 namespace shutter {
 
@@ -23,7 +24,10 @@ class Image {
 
  private:
   static std::size_t size(int w, int h) { return static_cast<std::size_t>(w) * h; }
-  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
+  std::size_t index(int x, int y) const {
+    SHUTTER_DCHECK(x >= 0 && x < width_ && y >= 0 && y < height_);
+    return static_cast<std::size_t>(y) * width_ + x;
+  }
 
   int width_ = 0;
   int height_ = 0;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/dcheck.h"
 #include "render/sample_value.h"
 
 namespace shutter {
@@ -35,6 +36,7 @@ class LatticeCache {
 
  private:
   std::size_t index(int x, int y) const {
+    SHUTTER_DCHECK(x >= 0 && x < stride_ && y >= 0 && y < stride_);
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(stride_) +
            static_cast<std::size_t>(x);
   }

@@ -1,5 +1,7 @@
 #include "render/packet_tracer.h"
 
+#include "core/dcheck.h"
+
 #include <algorithm>
 
 namespace shutter {
@@ -14,6 +16,7 @@ void PacketTracer::intersect(const int* valid, RTCRayHit16& rays) const {
 
 void PacketTracer::trace(std::span<const FilmSample> samples,
                          std::span<SampleValue> values) const {
+  SHUTTER_DCHECK(samples.size() <= packet_size && values.size() >= samples.size());
   alignas(64) int valid[packet_size];
   alignas(64) RTCRayHit16 rays;
   for (std::size_t lane = 0; lane < packet_size; ++lane) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/dcheck.h"
+
 namespace shutter {
 
 // A tile's pixels: [x0, x1) x [y0, y1).
@@ -25,6 +27,7 @@ class TileGrid {
 
   // Tile `index`, row by row; tiles on the right and bottom edges may be smaller.
   TileRect tile(int index) const {
+    SHUTTER_DCHECK(index >= 0 && index < count());
     const int x0 = (index % columns_) * tile_size, y0 = (index / columns_) * tile_size;
     return {x0, y0, x0 + tile_size < width_ ? x0 + tile_size : width_,
             y0 + tile_size < height_ ? y0 + tile_size : height_};
