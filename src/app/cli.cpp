@@ -10,6 +10,8 @@ namespace shutter {
 int run_cli(int argc, char** argv) {
   CLI::App app{"shutter: an animation renderer about alias, and how to beat it", "shutter"};
   app.set_version_flag("--version", SHUTTER_VERSION);
+  // Every option's help shows its default, in every subcommand made after this.
+  app.option_defaults()->always_capture_default();
   app.require_subcommand(1);
   CommandAction action;
   add_render_command(app, action);
@@ -23,7 +25,10 @@ int run_cli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" that succeed; every other is bad input, status 2.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << "shutter: " << e.what() << "\nshutter: see --help for the options\n";
+    return 2;
   }
   try {
     action();

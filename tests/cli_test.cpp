@@ -1,0 +1,37 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "test_support.h"
+
+namespace shutter {
+namespace {
+
+// Every command-line error is bad input, whatever CLI11 calls it: exit status 2 and a message
+// that starts "shutter: ". CLI11's own codes (105, 106, 109) leaked before.
+TEST(Cli, EveryCommandLineErrorExitsTwoWithOurPrefix) {
+  const std::string scene = testing::source_path("scenes/wagon_wheel.toml");
+  for (const std::string& arguments :
+       {std::string(""), std::string("rendr"), "render " + scene + " --sp 16 -o x.mkv",
+        "render " + scene + " --spp 0 -o x.mkv", "render " + scene + " --spp 16.5 -o x.mkv",
+        "render " + scene + " --shutter-angel 360 -o x.mkv", "render " + scene}) {
+    const auto r = testing::run_shutter(arguments);
+    EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind("shutter: ", 0), 0u) << arguments << "\n" << r.output;
+  }
+}
+
+TEST(Cli, HelpAndVersionSucceedAndHelpShowsEveryDefault) {
+  EXPECT_EQ(testing::run_shutter("--version").status, 0);
+  EXPECT_EQ(testing::run_shutter("--help").status, 0);
+  const auto help = testing::run_shutter("render --help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* shown : {"--spp INT:INT in [1 - 1048576]=16", "--seed UINT=0",
+                            "--crf INT:INT in [0 - 51]=18", "--threads INT:INT in [0 - 1024]=0",
+                            "--integrator TEXT:{pattern,adaptive,exact}=pattern"}) {
+    EXPECT_NE(help.output.find(shown), std::string::npos) << shown << "\n" << help.output;
+  }
+}
+
+}  // namespace
+}  // namespace shutter
