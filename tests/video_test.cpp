@@ -218,7 +218,9 @@ TEST(Outputs, AnUnknownOutputKindListsTheKnownOnes) {
   const auto r = testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
                                       " -q -o " + (dir / "out.avi"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find(".mkv lossless FFV1"), std::string::npos) << r.output;
+  for (const OutputKind& kind : output_kinds()) {
+    EXPECT_NE(r.output.find(kind.help), std::string::npos) << kind.name << "\n" << r.output;
+  }
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
