@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs `shutter bench` and draws its charts into docs/bench/ (PNG and SVG).
 # Usage: scripts/bench.sh [--full]   (the default matrix takes minutes; --full is the one the
-# README's charts come from)
+# charts of docs/performance.md come from)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The best method at each time budget per frame, from a `shutter bench` CSV: the README's
+# The best method at each time budget per frame, from a `shutter bench` CSV: docs/performance.md's
 # table. Per scene and budget: the run with the lowest RMSE among those within the budget, the
 # runs within 5% of it, and how much higher the RMSE of the best run is that is neither joint-3D
 # stratified (jittered, semi-jittered, n-rooks, multi-jittered or a low-discrepancy set, not

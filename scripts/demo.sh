@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
-scripts/build.sh
+scripts/build.sh -- --target shutter  # the renderer alone: no tests or benchmarks
 
 shutter=build/release/src/shutter
 work=build/demo

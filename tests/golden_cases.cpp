@@ -17,7 +17,9 @@ const std::string& GoldenCase::option(const std::string& option) const {
   return *(it + 1);
 }
 
-std::int64_t GoldenCase::first_frame() const { return std::stoll(option("--frames")); }
+std::int64_t GoldenCase::first_frame() const {
+  return std::stoll(option("--frames"));
+}
 
 std::int64_t GoldenCase::last_frame() const {
   const std::string& frames = option("--frames");
@@ -30,7 +32,9 @@ std::string GoldenCase::render_command() const {
   return command + " -q";
 }
 
-std::string GoldenCase::golden_directory() const { return source_path("tests/golden/" + name); }
+std::string GoldenCase::golden_directory() const {
+  return source_path("tests/golden/" + name);
+}
 
 std::vector<GoldenCase> read_golden_cases() {
   const std::string path = source_path("tests/golden/cases.txt");

@@ -33,6 +33,8 @@ struct GoldenCase {
 std::vector<GoldenCase> read_golden_cases();
 
 // How GoogleTest names a case in its messages.
-inline void PrintTo(const GoldenCase& c, std::ostream* out) { *out << c.name; }
+inline void PrintTo(const GoldenCase& c, std::ostream* out) {
+  *out << c.name;
+}
 
 }  // namespace shutter::testing

@@ -144,7 +144,7 @@ void add_bench_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("-o,--output", o->output, "CSV (matrix) or table (other modes) to write")
       ->capture_default_str();
   cmd->add_flag("--full", o->full,
-                "The larger matrix the README's charts come from (320x180, every pattern, "
+                "The larger matrix docs/performance.md's charts come from (320x180, every pattern, "
                 "1-256 spp)");
   cmd->add_flag("--efficiency", o->efficiency,
                 "Instead: the renderer against a bare Embree packet loop, phases and memory");

@@ -61,12 +61,14 @@ std::unique_ptr<ObjectGeometry> Checkerboard::build(GeometryBuilder& builder,
   const double y = elevation;
   Mesh mesh;
   mesh.quad({Vec3{-e, y, -e}, Vec3{-e, y, e}, Vec3{e, y, e}, Vec3{e, y, -e}});
-  builder.add_static(mesh, builder.add_part({.name = label,
-                                             .hits = std::make_shared<CheckerHits>(*this),
-                                             .varies = true}));
+  builder.add_static(
+      mesh, builder.add_part(
+                {.name = label, .hits = std::make_shared<CheckerHits>(*this), .varies = true}));
   return nullptr;
 }
 
-std::unique_ptr<ExactCoverage> Checkerboard::exact(const ExactFrame&) const { return nullptr; }
+std::unique_ptr<ExactCoverage> Checkerboard::exact(const ExactFrame&) const {
+  return nullptr;
+}
 
 }  // namespace shutter

@@ -30,12 +30,18 @@ class FenceGeometry final : public ObjectGeometry {
     for (int s = 0; s < steps; ++s) {
       const double t = s == 0 ? open : close;
       const Vec3 origin = f.origin + f.direction * (f.velocity * t);
-      const float m[12] = {
-          static_cast<float>(f.direction.x), static_cast<float>(f.direction.y),
-          static_cast<float>(f.direction.z), 0.0f, 1.0f, 0.0f,
-          static_cast<float>(normal.x), static_cast<float>(normal.y),
-          static_cast<float>(normal.z), static_cast<float>(origin.x),
-          static_cast<float>(origin.y), static_cast<float>(origin.z)};
+      const float m[12] = {static_cast<float>(f.direction.x),
+                           static_cast<float>(f.direction.y),
+                           static_cast<float>(f.direction.z),
+                           0.0f,
+                           1.0f,
+                           0.0f,
+                           static_cast<float>(normal.x),
+                           static_cast<float>(normal.y),
+                           static_cast<float>(normal.z),
+                           static_cast<float>(origin.x),
+                           static_cast<float>(origin.y),
+                           static_cast<float>(origin.z)};
       rtcSetGeometryTransform(inst, static_cast<unsigned>(s), RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
     }
     frame.attach(inst, part_);

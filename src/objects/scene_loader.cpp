@@ -93,8 +93,8 @@ Scene load_scene(const std::filesystem::path& path) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > max_scene_bytes) {
-    throw InputError(path.string() + ": scene file larger than " +
-                     std::to_string(max_scene_bytes) + " bytes");
+    throw InputError(path.string() + ": scene file larger than " + std::to_string(max_scene_bytes) +
+                     " bytes");
   }
   return parse_scene(text, path.string());
 }

@@ -30,8 +30,8 @@ constexpr double max_step_angle = 0.5 * std::numbers::pi;
 RTCQuaternionDecomposition rotation_about_z(double angle, double cx, double cy) {
   RTCQuaternionDecomposition q;
   rtcInitQuaternionDecomposition(&q);
-  rtcQuaternionDecompositionSetQuaternion(&q, static_cast<float>(std::cos(0.5 * angle)), 0.0f,
-                                          0.0f, static_cast<float>(std::sin(0.5 * angle)));
+  rtcQuaternionDecompositionSetQuaternion(&q, static_cast<float>(std::cos(0.5 * angle)), 0.0f, 0.0f,
+                                          static_cast<float>(std::sin(0.5 * angle)));
   rtcQuaternionDecompositionSetTranslation(&q, static_cast<float>(cx), static_cast<float>(cy),
                                            0.0f);
   return q;
@@ -48,11 +48,10 @@ class WheelGeometry final : public ObjectGeometry {
     const double duration = geometry.scene().duration();
     const int steps = wheel_.motion_steps(open, close, duration);
     if (steps > RTC_MAX_TIME_STEP_COUNT) {
-      throw InputError(geometry.scene().source + ": " + label_ +
-                       " turns too fast for this shutter: it needs " + std::to_string(steps) +
-                       " motion steps per frame and Embree allows " +
-                       std::to_string(RTC_MAX_TIME_STEP_COUNT) +
-                       "; shorten the shutter or slow the wheel");
+      throw InputError(
+          geometry.scene().source + ": " + label_ + " turns too fast for this shutter: it needs " +
+          std::to_string(steps) + " motion steps per frame and Embree allows " +
+          std::to_string(RTC_MAX_TIME_STEP_COUNT) + "; shorten the shutter or slow the wheel");
     }
     RTCGeometry inst = rtcNewGeometry(geometry.device().get(), RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst, spokes_);
@@ -151,8 +150,8 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
   Mesh hub;
   hub.vertex(center_x, center_y, 0);
   for (int i = 0; i < circle_segments; ++i) {
-    hub.vertex(center_x + hub_radius * std::cos(i * step), center_y + hub_radius * std::sin(i * step),
-               0);
+    hub.vertex(center_x + hub_radius * std::cos(i * step),
+               center_y + hub_radius * std::sin(i * step), 0);
     hub.triangle(0, 1 + i, 1 + (i + 1) % circle_segments);
   }
   builder.add_static(hub, builder.add_part({.name = label + ".hub", .color = hub_color}));
@@ -179,10 +178,9 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
     auto rotate = [&](double x, double y) { return Vec3{c * x - s * y, s * x + c * y, 0}; };
     spoke_mesh.quad({rotate(x0, -half), rotate(x1, -half), rotate(x1, half), rotate(x0, half)});
   }
-  const std::size_t part =
-      builder.add_part({.name = label + ".spokes",
-                        .color = spoke_color,
-                        .hits = std::make_shared<QuadIndexHits>(spoke_color)});
+  const std::size_t part = builder.add_part({.name = label + ".spokes",
+                                             .color = spoke_color,
+                                             .hits = std::make_shared<QuadIndexHits>(spoke_color)});
   return std::make_unique<WheelGeometry>(*this, label, builder.object_scene(spoke_mesh), part);
 }
 

@@ -8,7 +8,7 @@
 
 namespace shutter {
 
-// The limit the renderer is measured against (DESIGN §6): the very rays a FrameRenderer
+// The limit the renderer is measured against (docs/performance.md): the very rays a FrameRenderer
 // traces for one frame (same pattern, keys, shutter, packet layout of 4x4 pixels at one
 // sample index, rtcIntersect16 with the coherent flag), prepared in memory beforehand and
 // then only intersected, with nothing else in the timed loop.

@@ -52,8 +52,8 @@ class CornerTile {
       for (int px = 0; px < width(); ++px) {
         for (int sy = 0; sy < units_; sy += initial_size) {
           for (int sx = 0; sx < units_; sx += initial_size) {
-            active_.push_back({px * units_ + sx, py * units_ + sy, initial_size,
-                               adaptive_.min_level});
+            active_.push_back(
+                {px * units_ + sx, py * units_ + sy, initial_size, adaptive_.min_level});
             request_square(active_.back());
           }
         }
@@ -85,7 +85,8 @@ class CornerTile {
     for (int py = 0; py < height(); ++py) {
       for (int px = 0; px < width(); ++px) {
         int depth = 0;
-        image.at(tile_.x0 + px, tile_.y0 + py) = value({px * units_, py * units_, units_, 0}, depth);
+        image.at(tile_.x0 + px, tile_.y0 + py) =
+            value({px * units_, py * units_, units_, 0}, depth);
         if (map) {
           const float shade = max_level > 0 ? static_cast<float>(depth) / max_level : 0.0f;
           map->at(tile_.x0 + px, tile_.y0 + py) = {shade, shade, shade};
@@ -150,10 +151,9 @@ class CornerTile {
     }
     depth = std::max(depth, s.level);
     const auto f = corners_and_centre(s);
-    const Color &a = f[0].color, &b = f[1].color, &c = f[2].color, &d = f[3].color,
-                &e = f[4].color;
+    const Color &a = f[0].color, &b = f[1].color, &c = f[2].color, &d = f[3].color, &e = f[4].color;
     return s.level == max_level && disagree(s) ? split_square_value(a, b, c, d, e)
-                                                : square_value(a, b, c, d, e);
+                                               : square_value(a, b, c, d, e);
   }
 
   const CornerLattice& lattice_;

@@ -17,7 +17,7 @@ namespace shutter {
 // tile that needs them). Each sample also has a time τ, stratified over the shutter by its
 // lattice position (CornerLattice), so moving edges refine too.
 //
-// A pixel's value (README, "Adaptive refinement"): a square that was not split is worth
+// A pixel's value (docs/adaptive.md): a square that was not split is worth
 // ½E + ⅛(A+B+C+D); a split square is the mean of its four; a square at max_level whose
 // samples still disagree is cut along the diagonal whose end samples agree best, into two
 // triangles each worth the mean of its three corners and E, that is (2P + 2Q + 2E + R + S)/8

@@ -28,8 +28,9 @@ std::string reason(const Scene& scene, const PixelFilter& filter) {
 std::string ExactRenderer::unsupported(const Scene& scene, const PixelFilter& filter) {
   const std::string why = reason(scene, filter);
   if (why.empty()) return why;
-  return why + ". For a reference, render it with many samples instead, e.g. --pattern sobol "
-               "--spp 65536";
+  return why +
+         ". For a reference, render it with many samples instead, e.g. --pattern sobol "
+         "--spp 65536";
 }
 
 ExactRenderer::ExactRenderer(const Scene& scene, int width, int height, const Shutter& shutter,

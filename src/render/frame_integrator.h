@@ -20,7 +20,7 @@ struct FrameStats {
   Image refinement_map;
 };
 
-// Something that turns a frame number into a frame: the integrators of DESIGN §4.
+// Something that turns a frame number into a frame: the integrators of render/integrator_registry.h.
 class FrameIntegrator {
  public:
   virtual ~FrameIntegrator() = default;

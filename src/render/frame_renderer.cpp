@@ -94,9 +94,9 @@ void FrameRenderer::render_packet(const TracedFrame& traced, std::int64_t frame,
     for (int lane = 0; lane < packet_size; ++lane) {
       if (!valid[lane]) continue;
       const SamplePoint& p = lane_points[lane * spp + k];
-      const double w = plain_mean ? 1.0
-                                  : filter_.weight(support_offset(p.x, support),
-                                                   support_offset(p.y, support));
+      const double w =
+          plain_mean ? 1.0
+                     : filter_.weight(support_offset(p.x, support), support_offset(p.y, support));
       const Color c = traced.scene().color(rays, lane);
       sum[lane][0] += w * c.r;
       sum[lane][1] += w * c.g;

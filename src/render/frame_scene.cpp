@@ -18,7 +18,9 @@ FrameScene::FrameScene(const SceneGeometry& geometry, double open, double close)
   geometry.device().check("building a frame's scene");
 }
 
-FrameScene::~FrameScene() { rtcReleaseScene(scene_); }
+FrameScene::~FrameScene() {
+  rtcReleaseScene(scene_);
+}
 
 void FrameScene::attach(RTCGeometry instance, std::size_t part) {
   rtcCommitGeometry(instance);

@@ -9,7 +9,9 @@ namespace shutter {
 
 namespace {
 
-std::string supports_everything(const IntegratorSetup&) { return ""; }
+std::string supports_everything(const IntegratorSetup&) {
+  return "";
+}
 
 }  // namespace
 
@@ -19,8 +21,7 @@ const NamedTable<IntegratorEntry>& refiners() {
       {{.name = "corners",
         .help = "recursive corner-and-centre squares on a lattice",
         .uses_pattern = false,
-        .unsupported =
-            [](const IntegratorSetup& s) -> std::string {
+        .unsupported = [](const IntegratorSetup& s) -> std::string {
           if (s.filter.name() == "box" && s.filter.radius() == 0.5) return "";
           return "--refiner corners reconstructs each pixel's own square: it needs --filter "
                  "box with radius 0.5";
@@ -56,8 +57,7 @@ const NamedTable<IntegratorEntry>& integrators() {
             [](const IntegratorSetup& s) {
               return refiners().at(s.adaptive.refiner).unsupported(s);
             },
-        .make =
-            [](const IntegratorSetup& s) { return refiners().at(s.adaptive.refiner).make(s); }},
+        .make = [](const IntegratorSetup& s) { return refiners().at(s.adaptive.refiner).make(s); }},
        {.name = "exact",
         .help = "analytic areas, the reference of every error figure",
         .uses_pattern = false,
@@ -65,11 +65,12 @@ const NamedTable<IntegratorEntry>& integrators() {
             [](const IntegratorSetup& s) {
               return ExactRenderer::unsupported(s.geometry.scene(), s.filter);
             },
-        .make = [](const IntegratorSetup& s) {
-          return std::make_unique<ExactRenderer>(s.geometry.scene(), s.settings.width,
-                                                 s.settings.height, s.settings.shutter, s.filter,
-                                                 s.tolerance);
-        }}});
+        .make =
+            [](const IntegratorSetup& s) {
+              return std::make_unique<ExactRenderer>(s.geometry.scene(), s.settings.width,
+                                                     s.settings.height, s.settings.shutter,
+                                                     s.filter, s.tolerance);
+            }}});
   return table;
 }
 

@@ -140,10 +140,9 @@ std::size_t ProgressiveFrame::round(const TileRect& tile, TileBuffers& b, TileCo
     for (auto k = static_cast<std::size_t>(s.count); k < g.want; ++k) {
       const SamplePoint& p = points[k];
       b.film.push_back(film_sample(g.x, g.y, p, support_));
-      b.requests.push_back(
-          {&s, plain_mean_ ? 1.0
-                           : c_.filter.weight(support_offset(p.x, support_),
-                                              support_offset(p.y, support_))});
+      b.requests.push_back({&s, plain_mean_ ? 1.0
+                                            : c_.filter.weight(support_offset(p.x, support_),
+                                                               support_offset(p.y, support_))});
     }
     s.count = static_cast<int>(g.want);
   }
@@ -216,8 +215,11 @@ void ProgressiveFrame::choose_refining_pixels() {
 // pixel's shutter, 16 samples all miss it often enough to leave an error floor no max_spp
 // lowers (docs/adaptive.md).
 void ProgressiveFrame::refinement_phase(FrameMeter& meter, Image& image, Image* map) {
-  RefinementCriteria variance_only{.contrast = false, .variance = true, .object = false,
-                                   .signature = false, .trace_hash = false};
+  RefinementCriteria variance_only{.contrast = false,
+                                   .variance = true,
+                                   .object = false,
+                                   .signature = false,
+                                   .trace_hash = false};
   variance_only.variance_threshold = c_.adaptive.criteria.variance_threshold;
   const Color background = c_.geometry.scene().background;
   for_each_tile(grid(), meter, [&](const TileRect& tile, TileCounters& counters) {
@@ -259,9 +261,10 @@ ProgressiveRefiner::ProgressiveRefiner(const SceneGeometry& geometry, const Patt
     : config_{geometry, pattern, filter, settings, adaptive},
       camera_(geometry.scene().camera, settings.width, settings.height) {
   if (!pattern.traits().progressive) {
-    throw InputError("--refiner progressive adds points to a pixel's set, which needs a "
-                     "progressive pattern (best-candidate, halton or sobol); " +
-                     pattern.name() + " is not: its set changes with the number of points");
+    throw InputError(
+        "--refiner progressive adds points to a pixel's set, which needs a "
+        "progressive pattern (best-candidate, halton or sobol); " +
+        pattern.name() + " is not: its set changes with the number of points");
   }
   if (adaptive.initial_spp < 1 || adaptive.initial_spp > 5) {
     throw InputError("--initial-spp must be from 1 to 5");

@@ -7,7 +7,7 @@
 namespace shutter {
 
 // What one sample sees: its colour, plus what the adaptive refiner compares between samples
-// (DESIGN §3). object is 0 for the background.
+// (docs/adaptive.md). object is 0 for the background.
 struct SampleValue {
   Color color;
   std::uint32_t object = 0;

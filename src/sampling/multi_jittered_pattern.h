@@ -11,7 +11,7 @@ namespace shutter {
 // Chiu, Shirley and Wang's multi-jittered sampling: jittered on an m × n grid and N-rooks on
 // the N = m·n fine rows and columns at once. The canonical arrangement is shuffled by swapping
 // x between cells of one column and y between cells of one row, which keeps both properties.
-// In 3D, time is an independent N-rooks axis (DESIGN §2).
+// In 3D, time is an independent N-rooks axis (docs/sampling.md).
 //
 // Shuffling per pixel would cost a permutation per column and row, so a pool of shuffled
 // arrangements per N (as many as a SlabShuffles pool holds) is built once (fixed seeds), and a

@@ -7,7 +7,7 @@
 
 namespace shutter {
 
-// How a deterministic construction is made different in every pixel (DESIGN §2).
+// How a deterministic construction is made different in every pixel (docs/sampling.md).
 enum class Randomization {
   None,           // the construction itself: for tests and pictures of the raw set
   ToroidalShift,  // Cranley–Patterson: add one random vector per pixel, modulo 1

@@ -15,7 +15,7 @@ namespace shutter {
 //   semi-jittered  0 < extent < 1: jitter in strata that do not cover the domain, so clusters
 //                  are impossible but a regular residue remains;
 //   jittered       extent 1: the strata cover the domain.
-// In 3D, space and shutter time are stratified jointly: the K×K×K case of DESIGN §2.
+// In 3D, space and shutter time are stratified jointly: the K×K×K case of docs/sampling.md.
 class StratifiedPattern final : public BasicPattern {
  public:
   StratifiedPattern(std::string name, int dims, double extent);
