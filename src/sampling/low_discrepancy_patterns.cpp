@@ -47,10 +47,9 @@ std::uint32_t bits_of(double v) {
 }
 
 std::unique_ptr<Pattern> make(std::string name, int dims, PatternTraits traits,
-                              ConstructedPattern::Construction construction,
-                              ConstructedPattern::Scrambling scrambling, Randomization r) {
+                              ConstructedPattern::Construction construction, Randomization r) {
   return std::make_unique<ConstructedPattern>(std::move(name), dims, traits,
-                                              std::move(construction), scrambling, r);
+                                              std::move(construction), r);
 }
 
 }  // namespace
@@ -66,10 +65,8 @@ std::uint32_t sobol_bits(std::uint32_t i, int dimension) {
 }
 
 ConstructedPattern::ConstructedPattern(std::string name, int dims, PatternTraits traits,
-                                       Construction construction, Scrambling scrambling,
-                                       Randomization randomization)
+                                       Construction construction, Randomization randomization)
     : BasicPattern(std::move(name), dims, traits),
-      scrambling_(scrambling),
       randomization_(randomization),
       raw_(1,
            [construction](std::size_t n, std::uint64_t) {
@@ -94,9 +91,9 @@ ConstructedPattern::ConstructedPattern(std::string name, int dims, PatternTraits
       }) {}
 
 std::size_t ConstructedPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
-  const bool randomized = randomization_ != Randomization::None;
-  if (scrambling_ == Scrambling::ToroidalShift || !randomized) {
-    return place_precomputed(raw_.get(out.size()), key, dims_, randomized, out);
+  if (randomization_ != Randomization::OwenScrambling) {
+    return place_precomputed(raw_.get(out.size()), key, dims_,
+                             randomization_ == Randomization::ToroidalShift, out);
   }
   const auto& pool = scrambled_.get(out.size());
   const auto& set = pool[mix64(key) % pool.size()];
@@ -111,7 +108,7 @@ std::size_t ConstructedPattern::generate(std::uint64_t key, std::span<SamplePoin
   return out.size();
 }
 
-std::unique_ptr<Pattern> make_hammersley(int dims, Randomization r) {
+std::unique_ptr<Pattern> make_hammersley(int dims, bool randomized) {
   return make(
       "hammersley", dims, {.needs_count = true},
       [dims](std::span<SamplePoint> out) {
@@ -120,10 +117,10 @@ std::unique_ptr<Pattern> make_hammersley(int dims, Randomization r) {
           out[i] = {i / n, radical_inverse(2, i), dims == 3 ? radical_inverse(3, i) : 0.0};
         }
       },
-      ConstructedPattern::Scrambling::ToroidalShift, r);
+      randomized ? Randomization::ToroidalShift : Randomization::None);
 }
 
-std::unique_ptr<Pattern> make_halton(int dims, Randomization r) {
+std::unique_ptr<Pattern> make_halton(int dims, bool randomized) {
   return make(
       "halton", dims, {.progressive = true},
       [dims](std::span<SamplePoint> out) {
@@ -132,10 +129,10 @@ std::unique_ptr<Pattern> make_halton(int dims, Randomization r) {
                     dims == 3 ? radical_inverse(5, i) : 0.0};
         }
       },
-      ConstructedPattern::Scrambling::ToroidalShift, r);
+      randomized ? Randomization::ToroidalShift : Randomization::None);
 }
 
-std::unique_ptr<Pattern> make_larcher_pillichshammer(int dims, Randomization r) {
+std::unique_ptr<Pattern> make_larcher_pillichshammer(int dims, bool randomized) {
   return make(
       "larcher-pillichshammer", dims, {.needs_count = true},
       [dims](std::span<SamplePoint> out) {
@@ -145,10 +142,10 @@ std::unique_ptr<Pattern> make_larcher_pillichshammer(int dims, Randomization r) 
           out[i] = {i / n, unit_from_bits(lp), dims == 3 ? radical_inverse(3, i) : 0.0};
         }
       },
-      ConstructedPattern::Scrambling::ToroidalShift, r);
+      randomized ? Randomization::ToroidalShift : Randomization::None);
 }
 
-std::unique_ptr<Pattern> make_sobol(int dims, Randomization r) {
+std::unique_ptr<Pattern> make_sobol(int dims, bool randomized) {
   return make(
       "sobol", dims, {.progressive = true},
       [dims](std::span<SamplePoint> out) {
@@ -158,7 +155,7 @@ std::unique_ptr<Pattern> make_sobol(int dims, Randomization r) {
                     dims == 3 ? unit_from_bits(sobol_bits(index, 2)) : 0.0};
         }
       },
-      ConstructedPattern::Scrambling::Owen, r);
+      randomized ? Randomization::OwenScrambling : Randomization::None);
 }
 
 }  // namespace shutter

@@ -26,10 +26,8 @@ class ConstructedPattern final : public BasicPattern {
  public:
   // Writes the raw first out.size() points of the construction.
   using Construction = std::function<void(std::span<SamplePoint>)>;
-  enum class Scrambling { ToroidalShift, Owen };
-
   ConstructedPattern(std::string name, int dims, PatternTraits traits, Construction construction,
-                     Scrambling scrambling, Randomization randomization);
+                     Randomization randomization);
 
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
 
@@ -40,16 +38,17 @@ class ConstructedPattern final : public BasicPattern {
     std::uint32_t x, y, t;
   };
 
-  Scrambling scrambling_;
   Randomization randomization_;
   PrecomputedSets<SamplePoint> raw_;
   PrecomputedSets<PointBits> scrambled_;  // built only when Owen-scrambling
 };
 
-std::unique_ptr<Pattern> make_hammersley(int dims, Randomization r);
-std::unique_ptr<Pattern> make_halton(int dims, Randomization r);
-std::unique_ptr<Pattern> make_larcher_pillichshammer(int dims, Randomization r);
-std::unique_ptr<Pattern> make_sobol(int dims, Randomization r);
+// Each randomised its own way (a toroidal shift; Sobol', Owen scrambling) unless `randomized`
+// is false, which gives the raw construction.
+std::unique_ptr<Pattern> make_hammersley(int dims, bool randomized);
+std::unique_ptr<Pattern> make_halton(int dims, bool randomized);
+std::unique_ptr<Pattern> make_larcher_pillichshammer(int dims, bool randomized);
+std::unique_ptr<Pattern> make_sobol(int dims, bool randomized);
 
 // The raw (unscrambled) Sobol' bits of index i in dimension 0, 1 or 2.
 std::uint32_t sobol_bits(std::uint32_t i, int dimension);

@@ -18,7 +18,9 @@ struct PatternTraits {
 };
 
 // A sampling pattern: n points in [0,1)^dims for one pixel of one frame, from that pixel's key
-// (core/hash.h pixel_key). Implementations are immutable and safe to share across threads.
+// (core/hash.h pixel_key). Implementations are immutable and safe to share across threads:
+// what they cache is built once per n under a lock (PrecomputedSets), and their working
+// memory is per-thread scratch inside generate(), never state a caller can observe.
 class Pattern {
  public:
   virtual ~Pattern() = default;

@@ -43,10 +43,10 @@ std::unique_ptr<Pattern> make_best_candidate(const PatternSpec& spec, int dims) 
                                                 randomization(spec));
 }
 
-// A construction that takes only its dimension and randomisation.
-template <std::unique_ptr<Pattern> (*construct)(int, Randomization)>
-std::unique_ptr<Pattern> randomized(const PatternSpec& spec, int dims) {
-  return construct(dims, randomization(spec));
+// A construction that takes only its dimension and whether to randomise its set.
+template <std::unique_ptr<Pattern> (*construct)(int, bool)>
+std::unique_ptr<Pattern> constructed(const PatternSpec& spec, int dims) {
+  return construct(dims, spec.randomized);
 }
 
 // The stratified patterns without a parameter: no jitter, and jitter over the whole stratum.
@@ -76,11 +76,11 @@ const NamedTable<PatternEntry>& patterns() {
        {"multi-jittered", "jittered and n-rooks at once", plain<MultiJitteredPattern>},
        {"poisson-disk", "dart throwing with a minimum distance", make_poisson_disk},
        {"best-candidate", "Mitchell's best candidate, progressive", make_best_candidate},
-       {"hammersley", "i/n beside radical inverses in bases 2 and 3", randomized<make_hammersley>},
-       {"halton", "radical inverses in bases 2, 3 and 5, progressive", randomized<make_halton>},
+       {"hammersley", "i/n beside radical inverses in bases 2 and 3", constructed<make_hammersley>},
+       {"halton", "radical inverses in bases 2, 3 and 5, progressive", constructed<make_halton>},
        {"larcher-pillichshammer", "i/n beside the Larcher-Pillichshammer radical inverse",
-        randomized<make_larcher_pillichshammer>},
-       {"sobol", "Sobol' points, Owen-scrambled, progressive", randomized<make_sobol>}});
+        constructed<make_larcher_pillichshammer>},
+       {"sobol", "Sobol' points, Owen-scrambled, progressive", constructed<make_sobol>}});
   return table;
 }
 

@@ -7,10 +7,12 @@
 
 namespace shutter {
 
-// How a deterministic construction is made different in every pixel (docs/sampling.md).
+// How a construction's set is made different in every pixel (docs/sampling.md): the one
+// choice every designed and deterministic pattern takes, and `--raw` turns off.
 enum class Randomization {
-  None,           // the construction itself: for tests and pictures of the raw set
-  ToroidalShift,  // Cranley–Patterson: add one random vector per pixel, modulo 1
+  None,            // the construction itself: for tests and pictures of the raw set
+  ToroidalShift,   // Cranley–Patterson: add one random vector per pixel, modulo 1
+  OwenScrambling,  // nested random digit permutations, which keep a net's structure
 };
 
 // Writes every point of `in` plus a random vector derived from key, wrapped around the unit
