@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+
+#include <set>
 #include <tbb/global_control.h>
 
 #include <cmath>
@@ -114,6 +116,33 @@ TEST(CornerRefiner, EachLatticePositionIsTracedOncePerTile) {
     EXPECT_EQ(r.stats.samples, lattice_positions(16, 16, level)) << "level " << level;
     EXPECT_EQ(r.stats.samples, r.stats.possible_samples);
   }
+  // Tiles of 16x16 that the image's edges cut short, each with a cache of its own: the count
+  // is every tile's distinct corners and centres, enumerated here square by square.
+  Scene cut = flat_scene(37, 21, 0.01);
+  cut.add(pickets(3, 0.033, 0.05, 0.011, {0.9f, 0.5f, 0.2f}));
+  const int level = 2, units = 2 << level;
+  std::uint64_t enumerated = 0;
+  for (int ty = 0; ty < 21; ty += 16) {
+    for (int tx = 0; tx < 37; tx += 16) {
+      std::set<std::pair<int, int>> positions;
+      for (int py = ty; py < std::min(ty + 16, 21); ++py) {
+        for (int px = tx; px < std::min(tx + 16, 37); ++px) {
+          for (int y = 0; y < units; y += 2) {
+            for (int x = 0; x < units; x += 2) {
+              const int X = px * units + x, Y = py * units + y;
+              for (auto [dx, dy] : {std::pair{0, 0}, {2, 0}, {0, 2}, {2, 2}, {1, 1}}) {
+                positions.emplace(X + dx, Y + dy);
+              }
+            }
+          }
+        }
+      }
+      enumerated += positions.size();
+    }
+  }
+  const auto all = render_corners(cut, {.max_level = level, .min_level = level});
+  EXPECT_EQ(all.stats.possible_samples, enumerated);
+  EXPECT_EQ(all.stats.samples, enumerated);
   // One pixel, as the lecture draws it: never more than its 41 positions at level 2.
   Scene one = flat_scene(1, 1, 0.01);
   one.add(pickets(1, 0.003, 1, 0.004, {0.9f, 0.9f, 0.9f}));

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
+
+#include <unordered_set>
 #include <tbb/global_control.h>
 
 #include "io/image_file.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
 #include "objects/scene_loader.h"
+#include "core/hash.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -40,6 +43,21 @@ TEST_P(Determinism, OneAndTwoThreadsGiveBitIdenticalFrames) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Determinism,
                          ::testing::Values("wagon_wheel", "picket_fence", "checkerboard"));
+
+// Every pixel of every frame draws its own points: keys never repeat across a frame's pixels,
+// nor between frames or seeds.
+TEST(Determinism, EveryPixelFrameAndSeedHasAKeyOfItsOwn) {
+  std::unordered_set<std::uint64_t> keys;
+  std::size_t count = 0;
+  for (std::uint64_t seed : {0u, 1u}) {
+    for (std::int64_t frame : {0, 1, 2, 1000}) {
+      for (int y = 0; y < 64; ++y) {
+        for (int x = 0; x < 96; ++x, ++count) keys.insert(pixel_key(seed, frame, x, y));
+      }
+    }
+  }
+  EXPECT_EQ(keys.size(), count);
+}
 
 TEST(Determinism, AFrameRangeEqualsTheSameFramesOfALongerRun) {
   testing::TempDir dir;

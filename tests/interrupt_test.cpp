@@ -93,9 +93,15 @@ TEST(Interrupt, SigtermRemovesAnUnfinishedVideo) {
   testing::TempDir dir;
   // 120 frames: long enough to be caught in the middle.
   const pid_t pid = start_shutter(render_arguments(dir / "out.mkv", "0-119"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Signalled only once the partial file exists, so the test shows that it is removed; a
+  // render that has not opened its output yet would pass without removing anything.
+  for (int wait = 0; wait < 600 && files_in(dir.path()).empty(); ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const bool opened = !files_in(dir.path()).empty();
   kill(pid, SIGTERM);
   EXPECT_EQ(exit_status(pid), 128 + SIGTERM);
+  EXPECT_TRUE(opened) << "no partial output after 6 s";
   EXPECT_TRUE(files_in(dir.path()).empty()) << "left behind: " << files_in(dir.path()).front();
 }
 

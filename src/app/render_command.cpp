@@ -104,8 +104,7 @@ std::vector<std::int64_t> frames_to_render(const RenderOptions& o, const FrameRa
   return frames;
 }
 
-void run_render(const RenderOptions& o) {
-  const Scene scene = load_scene(o.scene);
+RenderSettings render_settings(const RenderOptions& o, const Scene& scene) {
   RenderSettings settings;
   std::tie(settings.width, settings.height) =
       o.resolution.empty() ? std::pair{scene.camera.width, scene.camera.height}
@@ -113,8 +112,82 @@ void run_render(const RenderOptions& o) {
   settings.samples_per_pixel = o.spp;
   settings.seed = o.seed;
   settings.shutter = render_shutter(o, scene);
-  const FrameRange range = parse_frame_range(o.frames, scene.animation.frames);
-  const std::vector<std::int64_t> frames = frames_to_render(o, range);
+  return settings;
+}
+
+void check_refinement_map(const RenderOptions& o, std::size_t frame_count) {
+  if (o.adaptive.refinement_map.empty()) return;
+  if (!integrators().at(o.integrator).maps_refinement) {
+    throw InputError("--refinement-map needs --integrator adaptive");
+  }
+  if (!FramePattern::parse(o.adaptive.refinement_map) && frame_count > 1) {
+    throw InputError("--refinement-map " + o.adaptive.refinement_map +
+                     ": give a pattern such as map_%04d.png for more than one frame");
+  }
+}
+
+// What --stats reports: every frame's record and the run's totals.
+struct RunStats {
+  nlohmann::json frames = nlohmann::json::array();
+  std::uint64_t samples = 0;
+  double seconds = 0, tile_seconds = 0, pattern_seconds = 0;
+
+  void add(const FrameRecord& r) {
+    samples += r.render.samples;
+    seconds += r.render.seconds;
+    tile_seconds += r.render.tile_seconds;
+    pattern_seconds += r.render.pattern_seconds;
+    frames.push_back(frame_json(r));
+  }
+
+  nlohmann::json totals() const {
+    return {{"frames", frames.size()},
+            {"samples", samples},
+            {"render_seconds", seconds},
+            {"pattern_share", tile_seconds > 0 ? pattern_seconds / tile_seconds : 0},
+            {"samples_per_second", seconds > 0 ? samples / seconds : 0}};
+  }
+};
+
+void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threads,
+                 const RunStats& run) {
+  const RenderSettings& s = setup.settings;
+  const nlohmann::json stats = {
+      {"scene", o.scene},
+      {"output", o.output},
+      {"resolution", {s.width, s.height}},
+      {"integrator", o.integrator},
+      {"spp", s.samples_per_pixel},
+      {"pattern", integrators().at(o.integrator).uses_pattern
+                      ? nlohmann::json(setup.pattern.name())
+                      : nlohmann::json()},
+      {"shutter_open", s.shutter.open()},
+      {"shutter_close", s.shutter.close()},
+      {"shutter_shape", o.shutter_shape},
+      {"filter", setup.filter.name()},
+      {"filter_radius", setup.filter.radius()},
+      {"seed", s.seed},
+      {"threads", threads},
+      {"frames", run.frames},
+      {"total", run.totals()}};
+  write_whole_file(o.stats, stats.dump(2) + "\n");
+}
+
+[[noreturn]] void report_stop(const RenderOptions& o, const SequenceResult& result) {
+  const int signal = stop_signal().load();
+  const bool sequence = FramePattern::parse(o.output).has_value();
+  throw Stopped(signal, "stopped by signal " + std::to_string(signal) + " after " +
+                            std::to_string(result.frames_written) + " frames; " +
+                            (sequence ? "the finished frames are complete, --resume renders the rest"
+                                      : o.output + " was not written"));
+}
+
+void run_render(const RenderOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  const RenderSettings settings = render_settings(o, scene);
+  const std::vector<std::int64_t> frames =
+      frames_to_render(o, parse_frame_range(o.frames, scene.animation.frames));
+  check_refinement_map(o, frames.size());
   const auto pattern = make_pattern(o.pattern);
   const auto filter = make_filter(o.filter, o.filter_radius);
 
@@ -123,32 +196,22 @@ void run_render(const RenderOptions& o) {
                                   static_cast<std::size_t>(threads));
   EmbreeDevice device(o.embree_isa);
   const SceneGeometry geometry(device, scene);
-  const auto renderer = make_integrator(o.integrator, {.geometry = geometry,
-                                                       .pattern = *pattern,
-                                                       .filter = *filter,
-                                                       .settings = settings,
-                                                       .adaptive = o.adaptive.settings(),
-                                                       .tolerance = o.tolerance});
-  const auto map_pattern = FramePattern::parse(o.adaptive.refinement_map);
-  if (!o.adaptive.refinement_map.empty()) {
-    if (!integrators().at(o.integrator).maps_refinement) {
-      throw InputError("--refinement-map needs --integrator adaptive");
-    }
-    if (!map_pattern && frames.size() > 1) {
-      throw InputError("--refinement-map " + o.adaptive.refinement_map +
-                       ": give a pattern such as map_%04d.png for more than one frame");
-    }
-  }
+  const IntegratorSetup setup{.geometry = geometry,
+                              .pattern = *pattern,
+                              .filter = *filter,
+                              .settings = settings,
+                              .adaptive = o.adaptive.settings(),
+                              .tolerance = o.tolerance};
+  const auto renderer = make_integrator(o.integrator, setup);
   auto sink = std::make_unique<BackgroundSink>(make_sink(o.output, {.width = settings.width,
                                                                     .height = settings.height,
                                                                     .fps = scene.animation.fps,
                                                                     .crf = o.video.crf,
                                                                     .preset = o.video.preset}));
 
-  nlohmann::json frame_stats = nlohmann::json::array();
+  const auto map_pattern = FramePattern::parse(o.adaptive.refinement_map);
   ProgressLine progress(o.quiet, static_cast<std::int64_t>(frames.size()));
-  std::uint64_t samples = 0;
-  double seconds = 0, tile_seconds = 0, pattern_seconds = 0;
+  RunStats run;
   catch_stop_signals();
   const SequenceResult result = render_sequence(
       *renderer, frames, *sink,
@@ -158,47 +221,11 @@ void run_render(const RenderOptions& o) {
           write_image(map_pattern ? map_pattern->path(r.frame) : o.adaptive.refinement_map,
                       r.render.refinement_map);
         }
-        samples += r.render.samples;
-        seconds += r.render.seconds;
-        tile_seconds += r.render.tile_seconds;
-        pattern_seconds += r.render.pattern_seconds;
-        frame_stats.push_back(frame_json(r));
+        run.add(r);
       },
       &stop_signal());
-  if (result.stopped) {
-    const bool sequence = FramePattern::parse(o.output).has_value();
-    throw Stopped(stop_signal().load(),
-                  "stopped by signal " + std::to_string(stop_signal().load()) + " after " +
-                      std::to_string(result.frames_written) + " frames; " +
-                      (sequence ? "the finished frames are complete, --resume renders the rest"
-                                : o.output + " was not written"));
-  }
-
-  if (!o.stats.empty()) {
-    nlohmann::json stats = {
-        {"scene", o.scene},
-        {"output", o.output},
-        {"resolution", {settings.width, settings.height}},
-        {"integrator", o.integrator},
-        {"spp", settings.samples_per_pixel},
-        {"pattern", integrators().at(o.integrator).uses_pattern ? nlohmann::json(pattern->name())
-                                                                : nlohmann::json()},
-        {"shutter_open", settings.shutter.open()},
-        {"shutter_close", settings.shutter.close()},
-        {"shutter_shape", o.shutter_shape},
-        {"filter", filter->name()},
-        {"filter_radius", filter->radius()},
-        {"seed", settings.seed},
-        {"threads", threads},
-        {"frames", frame_stats},
-        {"total",
-         {{"frames", static_cast<std::int64_t>(frames.size())},
-          {"samples", samples},
-          {"render_seconds", seconds},
-          {"pattern_share", tile_seconds > 0 ? pattern_seconds / tile_seconds : 0},
-          {"samples_per_second", seconds > 0 ? samples / seconds : 0}}}};
-    write_whole_file(o.stats, stats.dump(2) + "\n");
-  }
+  if (result.stopped) report_stop(o, result);
+  if (!o.stats.empty()) write_stats(o, setup, threads, run);
 }
 
 }  // namespace
