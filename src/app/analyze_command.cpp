@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -30,7 +31,32 @@ struct AnalyzeOptions {
   std::string csv;
 };
 
+// A ring the analyser can sample: finite, inner inside outer, and wholly inside the frame (a
+// ring off the frame measured "0 rev/s" from nothing, and a NaN radius crashed).
+void check_ring(const WheelRing& r, int width, int height) {
+  const bool finite = std::isfinite(r.center_x) && std::isfinite(r.center_y) &&
+                      std::isfinite(r.inner_radius) && std::isfinite(r.outer_radius);
+  if (!finite || !(r.inner_radius >= 0 && r.inner_radius < r.outer_radius)) {
+    throw InputError("analyze wheel: the ring needs finite radii with 0 <= --inner < --radius");
+  }
+  if (r.center_x - r.outer_radius < 0 || r.center_x + r.outer_radius > width ||
+      r.center_y - r.outer_radius < 0 || r.center_y + r.outer_radius > height) {
+    throw InputError("analyze wheel: the ring (centre " + std::to_string(r.center_x) + "," +
+                     std::to_string(r.center_y) + ", radius " + std::to_string(r.outer_radius) +
+                     ") does not lie inside the " + std::to_string(width) + "x" +
+                     std::to_string(height) + " frame");
+  }
+}
+
+// --fps: 0 takes the scene's or the video's rate; anything else must be a real rate.
+void check_fps(double fps) {
+  if (fps != 0 && !(fps >= 0.001 && fps <= 1000)) {
+    throw InputError("analyze wheel: --fps must be from 0.001 to 1000");
+  }
+}
+
 void run_wheel(const AnalyzeOptions& o) {
+  check_fps(o.fps);
   auto frames = open_frames(o.input);
   auto first = frames->next();
   if (!first) throw InputError(o.input + ": no frames");
@@ -48,6 +74,7 @@ void run_wheel(const AnalyzeOptions& o) {
     ring.inner_radius = o.inner > 0 ? o.inner : 0.3 * o.radius;
     ring.spokes = o.spokes;
   }
+  check_ring(ring, first->width(), first->height());
   const double fps = o.fps > 0 ? o.fps
                      : scene   ? scene->animation.fps
                                : (frames->fps() > 0 ? frames->fps() : 24);
@@ -81,7 +108,7 @@ void run_wheel(const AnalyzeOptions& o) {
 
 void run_fence(const AnalyzeOptions& o) {
   FenceWindow window;
-  if (o.window.empty() || o.period <= 0) {
+  if (o.window.empty() || !(o.period > 0 && std::isfinite(o.period))) {
     throw InputError("analyze fence: give --window X0,Y0,X1,Y1 and --period P (pixels)");
   }
   parse_numbers("--window", o.window, &window.x0, &window.y0, &window.x1, &window.y1);

@@ -4,6 +4,7 @@
 #include "analysis/convergence.h"
 #include "app/commands.h"
 #include "app/pattern_options.h"
+#include "core/error.h"
 #include "io/whole_file.h"
 
 namespace shutter {
@@ -20,6 +21,12 @@ struct ConvergenceOptions {
 
 // One row per pattern variant and integrand: the fitted slope and the MSE at each n.
 void run_convergence(const ConvergenceOptions& o) {
+  // A slope is fitted to the n from --n-min doubling up to --n-max: it needs two of them.
+  if (o.n_max < 2 * o.n_min) {
+    throw InputError("convergence: --n-max (" + std::to_string(o.n_max) +
+                     ") must be at least twice --n-min (" + std::to_string(o.n_min) +
+                     "): a slope needs two sample counts");
+  }
   std::vector<PatternSpec> specs;
   if (o.all) {
     for (const auto& name : patterns().names()) {

@@ -1,6 +1,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <charconv>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -8,6 +9,7 @@
 #include "anim/sequence_renderer.h"
 #include "app/adaptive_options.h"
 #include "app/commands.h"
+#include "app/whole_number_check.h"
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
 #include "app/stop_signals.h"
@@ -54,11 +56,18 @@ struct RenderOptions {
 };
 
 std::pair<int, int> parse_resolution(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      w < 1 || h < 1 || w > 8192 || h > 8192) {
-    throw InputError("--resolution " + text + ": expected WxH, each from 1 to 8192");
+  // from_chars, not sscanf: "4294967360x36" overflowed into 64x36 without a word.
+  auto dimension = [&](std::string_view part) {
+    int value = 0;
+    const auto [stop, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    const bool whole = !part.empty() && error == std::errc() && stop == part.data() + part.size();
+    return whole && value >= 1 && value <= 8192 ? value : 0;
+  };
+  const auto x = text.find_first_of("xX");
+  const int w = x == std::string::npos ? 0 : dimension(std::string_view(text).substr(0, x));
+  const int h = x == std::string::npos ? 0 : dimension(std::string_view(text).substr(x + 1));
+  if (w == 0 || h == 0) {
+    throw InputError("--resolution " + text + ": expected WxH, each a whole number from 1 to 8192");
   }
   return {w, h};
 }
@@ -182,7 +191,25 @@ void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threa
                                       : o.output + " was not written"));
 }
 
+// Outputs that name the same file would overwrite each other, whichever finished last.
+void check_distinct_outputs(const RenderOptions& o) {
+  const std::pair<const char*, std::string> outputs[] = {
+      {"-o", o.output}, {"--refinement-map", o.adaptive.refinement_map}, {"--stats", o.stats}};
+  for (std::size_t i = 0; i < std::size(outputs); ++i) {
+    for (std::size_t j = i + 1; j < std::size(outputs); ++j) {
+      const auto& [a, path_a] = outputs[i];
+      const auto& [b, path_b] = outputs[j];
+      if (path_a.empty() || path_b.empty()) continue;
+      if (std::filesystem::absolute(path_a).lexically_normal() ==
+          std::filesystem::absolute(path_b).lexically_normal()) {
+        throw InputError(std::string(a) + " and " + b + " both name " + path_a);
+      }
+    }
+  }
+}
+
 void run_render(const RenderOptions& o) {
+  check_distinct_outputs(o);
   const Scene scene = load_scene(o.scene);
   const RenderSettings settings = render_settings(o, scene);
   const std::vector<std::int64_t> frames =
@@ -275,7 +302,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                   "Filter radius in pixels, from " + CLI::detail::to_string(min_filter_radius) +
                       " to " + CLI::detail::to_string(max_filter_radius) + " (default: " + radii +
                       ")");
-  cmd->add_option("--seed", o->seed, "Seed of every random choice");
+  cmd->add_option("--seed", o->seed, "Seed of every random choice")->check(whole_number_64());
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--embree-isa", o->embree_isa,

@@ -6,6 +6,7 @@
 
 #include "analysis/power_spectrum.h"
 #include "app/commands.h"
+#include "app/whole_number_check.h"
 #include "app/number_list.h"
 #include "app/pattern_options.h"
 #include "core/error.h"
@@ -135,7 +136,7 @@ void add_samples_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--n", o->n, "Number of points")->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--dims", o->pattern.dims, "2 (x, y) or 3 (x, y, t)")
       ->check(CLI::IsMember({2, 3}));
-  cmd->add_option("--seed", o->seed, "Seed");
+  cmd->add_option("--seed", o->seed, "Seed")->check(whole_number_64());
   cmd->add_option("--pixel", o->pixel, "Pixel X,Y whose points to show");
   cmd->add_flag("--raw", o->raw, "The construction without per-pixel randomisation");
   cmd->add_option("-o,--output", o->output, "points.csv, or picture.png")->required();

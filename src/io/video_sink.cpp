@@ -61,6 +61,11 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
     throw InputError(path + ": H.264 (yuv420p) needs an even width and height, not " +
                      std::to_string(settings.width) + "x" + std::to_string(settings.height));
   }
+  // FFV1 cuts a frame into slices, which need two pixels each way.
+  if (codec == VideoCodec::Ffv1 && (settings.width < 2 || settings.height < 2)) {
+    throw InputError(path + ": FFV1 needs at least 2x2 pixels, not " +
+                     std::to_string(settings.width) + "x" + std::to_string(settings.height));
+  }
   const AVOutputFormat* container = av_guess_format(nullptr, path.c_str(), nullptr);
   if (!container) throw InputError(path + ": no video container for this file name");
   check_libav(avformat_alloc_output_context2(&s.format, container, nullptr,

@@ -38,8 +38,11 @@ CameraDesc read_camera(TomlReader& t) {
     p.fov_degrees = t.number("fov", p.fov_degrees, 0.01, 179);
     const Vec3 forward = p.look_at - p.position;
     if (length(forward) < 1e-9) t.fail("look_at", "must differ from position");
-    if (length(cross(forward, p.up)) < 1e-9 * length(forward) * length(p.up)) {
-      t.fail("up", "must not be parallel to the viewing direction");
+    // The sine of the angle between up and the view, which is NaN for a zero up vector and 0
+    // when the cross product underflows: both refused, as a parallel up is.
+    const double sine = length(cross(forward, p.up)) / (length(forward) * length(p.up));
+    if (!(sine > 1e-9)) {
+      t.fail("up", "must be a non-zero vector not parallel to the viewing direction");
     }
     c.projection = p;
   }

@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "objects/scene_loader.h"
+#include "test_support.h"
+
+namespace shutter {
+namespace {
+
+std::string scene_path() {
+  return testing::source_path("scenes/wagon_wheel.toml");
+}
+
+void expect_refused(const std::string& arguments, const std::string& says) {
+  const auto r = testing::run_shutter(arguments);
+  EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
+  EXPECT_NE(r.output.find(says), std::string::npos) << arguments << "\n" << r.output;
+}
+
+// A degenerate up vector passed the loader (0 < 0 is false) and then aborted inside Embree.
+TEST(Hardening, AZeroOrVanishingUpVectorIsRefusedByTheLoader) {
+  for (const char* up : {"[0, 0, 0]", "[0, 1e-300, 0]", "[0, 0, -2]"}) {
+    const std::string text =
+        std::string("[camera]\ntype = \"pinhole\"\nup = ") + up + "\n[[fence]]\n";
+    try {
+      parse_scene(text, "up.toml");
+      ADD_FAILURE() << "accepted up = " << up;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("up"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Values that CLI11 or sscanf wrapped into valid ones without a word.
+TEST(Hardening, OutOfRangeSeedsAndResolutionsAreRefused) {
+  const testing::TempDir dir;
+  const std::string out = " -q -o " + (dir / "x.mkv");
+  expect_refused("render " + scene_path() + " --seed=-1" + out, "--seed");
+  expect_refused("render " + scene_path() + " --seed 18446744073709551616" + out, "--seed");
+  expect_refused("render " + scene_path() + " --resolution 4294967360x36" + out, "--resolution");
+  expect_refused("samples --seed=-1 -o " + (dir / "p.csv"), "--seed");
+  const auto top =
+      testing::run_shutter("render " + scene_path() +
+                           " --frames 0 --resolution 32x18 --seed 18446744073709551615" + out);
+  EXPECT_EQ(top.status, 0) << top.output;
+}
+
+// Two outputs naming one file raced: the frame could be replaced by its map, a video by JSON.
+TEST(Hardening, OutputsThatNameTheSameFileAreRefusedBeforeRendering) {
+  const testing::TempDir dir;
+  expect_refused("render " + scene_path() + " --frames 0 --integrator adaptive -q -o " +
+                     (dir / "f_%04d.png") + " --refinement-map " + (dir / "f_%04d.png"),
+                 "both name");
+  expect_refused("render " + scene_path() + " --frames 0 -q -o " + (dir / "v.mkv") + " --stats " +
+                     (dir / "./v.mkv"),
+                 "both name");
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// FFV1 cannot slice a frame one pixel wide: an input error, not "internal error".
+TEST(Hardening, AFrameTooNarrowForFfv1IsBadInput) {
+  const testing::TempDir dir;
+  expect_refused(
+      "render " + scene_path() + " --frames 0 --resolution 1x18 -q -o " + (dir / "w.mkv"),
+      "FFV1 needs at least 2x2");
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// The analysers measured nonsense (0 rev/s off the frame, a crash for a NaN radius, a slope
+// from one n) where they should refuse.
+TEST(Hardening, AnalysersRefuseRingsWindowsAndRangesThatMeanNothing) {
+  const testing::TempDir dir;
+  const std::string video = dir / "w.mkv";
+  const auto render = testing::run_shutter("render " + scene_path() +
+                                           " --frames 0-2 --resolution 64x36 -q -o " + video);
+  ASSERT_EQ(render.status, 0) << render.output;
+  const std::string wheel = "analyze wheel " + video + " --center 32,18 --spokes 8";
+  for (const char* bad : {" --radius nan", " --radius inf", " --radius 1e308",
+                          " --radius 10 --inner inf", " --radius 10 --inner 12", " --radius 40"}) {
+    expect_refused(wheel + bad, "ring");
+  }
+  expect_refused("analyze wheel " + video + " --center 500,500 --radius 10", "inside");
+  expect_refused(wheel + " --radius 10 --fps -5", "--fps");
+  expect_refused(wheel + " --radius 10 --fps nan", "--fps");
+  expect_refused("analyze fence " + video + " --window 0,0,60,30 --period nan", "--period");
+  expect_refused("convergence --n-min 64 --n-max 16", "--n-max");
+  expect_refused("convergence --n-min 16 --n-max 16", "two sample counts");
+  EXPECT_EQ(testing::run_shutter(wheel + " --radius 10").status, 0);
+}
+
+}  // namespace
+}  // namespace shutter
