@@ -20,7 +20,7 @@ inline CLI::Validator whole_number_64() {
         }
         return "";
       },
-      "UINT64");
+      "");
 }
 
 }  // namespace shutter
