@@ -59,7 +59,8 @@ TEST(FuzzCorpus, TheDictionaryHasEveryObjectKindAndKey) {
 }
 
 TEST(FuzzCorpus, NonAsciiIsRefusedOutsideCommentsWithItsPosition) {
-  EXPECT_NO_THROW(parse_scene("# moir\xc3\xa9, with a '\"' quote\nbackground = [0, 0, 0]\n", "a"));
+  EXPECT_NO_THROW(
+      parse_scene("# moir\xc3\xa9, with a '\"' quote\nbackground = [0, 0, 0]\n[[wheel]]\n", "a"));
   const auto refusal = [](const std::string& text) {
     try {
       parse_scene(text, "s.toml");

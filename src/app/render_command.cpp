@@ -272,10 +272,11 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                   "Shutter angle in degrees, 0 = instantaneous (default: the scene's)")
       ->check(CLI::Range(0.0, 360.0));
   cmd->add_option("--shutter-open", o->shutter_open,
-                  "When the shutter opens, as a fraction of the frame interval after the frame")
+                  "When the shutter opens, as a fraction of the frame interval after the frame "
+                  "(alone: an instantaneous shutter at that time)")
       ->check(CLI::Range(-4.0, 4.0));
   cmd->add_option("--shutter-close", o->shutter_close,
-                  "When it closes (may reach beyond the frame interval)")
+                  "When it closes (may reach beyond the frame interval; alone: it opens at 0)")
       ->check(CLI::Range(-4.0, 4.0));
   cmd->add_option("--shutter-shape", o->shutter_shape, "Shutter shape. " + shutter_shapes().help())
       ->check(CLI::IsMember(shutter_shapes().names()))

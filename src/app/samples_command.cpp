@@ -10,6 +10,7 @@
 #include "app/number_list.h"
 #include "app/pattern_options.h"
 #include "core/error.h"
+#include "core/file_extension.h"
 #include "core/hash.h"
 #include "io/image_file.h"
 #include "io/whole_file.h"
@@ -90,7 +91,7 @@ void run_samples(const SamplesOptions& o) {
     std::fprintf(stderr, "shutter: %s placed %zu of %zu points\n", pattern->name().c_str(), placed,
                  o.n);
   }
-  const std::string ext = std::filesystem::path(o.output).extension().string();
+  const std::string ext = lowercase_extension(o.output);
   const bool three = pattern->dimensions() == 3;
   if (ext == ".csv") {
     std::ostringstream csv;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_extension.h"
 #include "core/srgb.h"
 #include "io/frame_pattern.h"
 #include "io/image_file.h"
@@ -80,7 +81,7 @@ std::vector<FramePattern::Match> checked_sequence(const FramePattern& pattern,
 }
 
 bool is_image_file(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string ext = lowercase_extension(path);
   for (const char* e : {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff", ".hdr"}) {
     if (ext == e) return true;
   }

@@ -31,6 +31,9 @@ void write_image(const std::string& path, const Image& image) {
                        linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
   if (linear) spec.attribute("compression", "zip");
+  // No wall-clock time in the file: OpenImageIO stamps EXRs with the time of writing unless
+  // DateTime is set, and an empty one is left out. Identical renders give identical files.
+  spec.attribute("DateTime", "");
   bool ok = out->open(path, spec);
   if (ok && linear) {
     ok = out->write_image(OIIO::TypeDesc::FLOAT, image.data());

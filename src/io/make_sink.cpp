@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/file_extension.h"
 #include "io/image_sequence_sink.h"
 
 namespace shutter {
@@ -37,7 +38,7 @@ const NamedTable<OutputKind>& output_kinds() {
 }
 
 std::unique_ptr<FrameSink> make_sink(const std::string& path, const VideoSettings& video) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string ext = lowercase_extension(path);
   const bool numbered = FramePattern::parse(path).has_value();
   if (!output_kinds().contains(ext) || output_kinds().at(ext).sequence != numbered) {
     throw InputError(path + ": output must be one of " + kinds_help());

@@ -97,6 +97,10 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
     s.encoder->pix_fmt = AV_PIX_FMT_BGR0;  // FFV1's 8-bit RGB: coded losslessly with its RCT
     s.encoder->level = 3;
   }
+  // Bit-exact: no encoder version tag, creation time or random segment id in the file, so that
+  // identical renders give identical files (a farm caches and deduplicates by content).
+  s.format->flags |= AVFMT_FLAG_BITEXACT;
+  s.encoder->flags |= AV_CODEC_FLAG_BITEXACT;
   if (s.format->oformat->flags & AVFMT_GLOBALHEADER) {
     s.encoder->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   }

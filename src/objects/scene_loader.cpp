@@ -82,13 +82,22 @@ Scene parse_scene(std::string_view text, const std::string& source_name) {
     for (auto& t : top.tables(kind.name)) scene.objects.push_back(kind.read(t));
   }
   top.finish();
+  if (scene.objects.empty()) {
+    top.fail("", "the scene has no objects ([[wheel]], [[fence]] or [[checkerboard]]): "
+                 "nothing to render");
+  }
   if (scene.objects.size() > max_objects) {
-    top.fail("", "at most " + std::to_string(max_objects) + " objects in a scene");
+    top.fail("", "the scene has " + std::to_string(scene.objects.size()) + " objects; at most " +
+                     std::to_string(max_objects) + " are allowed");
   }
   return scene;
 }
 
 Scene load_scene(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw InputError(path.string() + ": not a scene file (a directory, or not a regular file)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open scene file");
   std::string text;

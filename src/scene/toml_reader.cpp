@@ -32,8 +32,10 @@ std::string TomlReader::key_path(const std::string& key) const {
 void TomlReader::fail_at(const toml::source_region& where, const std::string& key,
                          const std::string& message) const {
   std::ostringstream s;
-  s << source_ << ":" << where.begin.line << ":" << where.begin.column << ": " << key_path(key)
-    << ": " << message;
+  s << source_ << ":" << where.begin.line << ":" << where.begin.column << ": ";
+  // The whole file's errors (no key, top level) name the file and position alone.
+  if (const std::string path = key_path(key); !path.empty()) s << path << ": ";
+  s << message;
   throw InputError(s.str());
 }
 
