@@ -225,42 +225,56 @@ TEST(Stability, MissedThinPicketsFlickerAndAMinimumLevelStopsIt) {
 
 // At 1 to 4 samples per pixel every method, joint or padded, and both adaptive refiners give
 // finite pixels within the scene's colours: nothing negative, nothing over its brightest.
-TEST(Stability, NoMethodGivesNaNNegativeOrOutOfRangePixelsAtLowSampleCounts) {
+// At 1 to 4 samples per pixel no method gives a pixel that is not finite or lies outside what
+// its filter can make of the scene's colours [lo, hi]: a box filter's pixels are means, inside
+// [lo, hi]; Mitchell's negative lobes ring, and the guarded estimate keeps the ringing within
+// (hi - lo) · 2s / (1 - 2s) for the filter's negative share s, where the bare Σ f·h / Σ h gave
+// pixels in the hundreds.
+TEST(Stability, NoMethodGivesNaNOrPixelsBeyondWhatItsFilterCanMakeAtLowSampleCounts) {
   Loaded wheel("wagon_wheel");
   const Scene& s = wheel.scene;
   float low = s.background.g, high = s.background.g;
-  for (const Color& c : {s.object<Wheel>(0).rim_color, s.object<Wheel>(0).spoke_color, s.object<Wheel>(0).hub_color}) {
-    low = std::min({low, c.r, c.g, c.b, s.background.r, s.background.b});
-    high = std::max({high, c.r, c.g, c.b, s.background.r, s.background.b});
+  const Wheel& w = s.object<Wheel>(0);
+  for (const Color& c : {w.rim_color, w.spoke_color, w.hub_color, s.background}) {
+    low = std::min({low, c.r, c.g, c.b});
+    high = std::max({high, c.r, c.g, c.b});
   }
-  auto check = [&](const Image& image, const std::string& what) {
-    for (int y = 0; y < image.height(); ++y) {
-      for (int x = 0; x < image.width(); ++x) {
-        for (float v : {image.at(x, y).r, image.at(x, y).g, image.at(x, y).b}) {
-          ASSERT_TRUE(std::isfinite(v) && v >= low - 1e-6f && v <= high + 1e-6f)
-              << what << " pixel " << x << "," << y << " = " << v;
+  for (const std::string filter_name : {"box", "mitchell"}) {
+    const auto filter = make_filter(filter_name);
+    const double share = filter->negative_share();
+    const double margin = (high - low) * 2 * share / (1 - 2 * share) + 1e-6;
+    auto check = [&](const Image& image, const std::string& what) {
+      for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+          for (float v : {image.at(x, y).r, image.at(x, y).g, image.at(x, y).b}) {
+            ASSERT_TRUE(std::isfinite(v) && v >= low - margin && v <= high + margin)
+                << filter_name << ", " << what << ": pixel " << x << "," << y << " = " << v;
+          }
+        }
+      }
+    };
+    const RenderSettings low_spp{.width = 48, .height = 27, .shutter = Shutter::from_angle(360)};
+    for (const auto& name : patterns().names()) {
+      for (bool padded : {false, true}) {
+        const auto pattern = make_pattern({.name = name, .padded = padded});
+        for (int spp = 1; spp <= 4; ++spp) {
+          RenderSettings settings = low_spp;
+          settings.samples_per_pixel = spp;
+          check(FrameRenderer(wheel.geometry, *pattern, *filter, settings).render(50),
+                name + (padded ? " padded " : " ") + std::to_string(spp) + " spp");
         }
       }
     }
-  };
-  for (const auto& name : patterns().names()) {
-    for (bool padded : {false, true}) {
-      for (int spp = 1; spp <= 4; ++spp) {
-        check(render_pattern(wheel.geometry, {.name = name, .padded = padded}, spp, 48, 27, 360,
-                             50),
-              name + (padded ? " padded " : " ") + std::to_string(spp) + " spp");
-      }
+    if (filter_name == "box") {
+      check(CornerRefiner(wheel.geometry, low_spp, {.max_level = 2}).render(50), "corners");
     }
-  }
-  const RenderSettings settings{.width = 48, .height = 27, .shutter = Shutter::from_angle(360)};
-  check(CornerRefiner(wheel.geometry, settings, {.max_level = 2}).render(50), "corners");
-  const auto sobol = make_pattern({.name = "sobol"});
-  const BoxFilter box;
-  for (int initial = 1; initial <= 4; ++initial) {
-    check(ProgressiveRefiner(wheel.geometry, *sobol, box, settings,
-                             {.initial_spp = initial, .max_spp = 4})
-              .render(50),
-          "progressive");
+    const auto sobol = make_pattern({.name = "sobol"});
+    for (int initial = 1; initial <= 4; ++initial) {
+      check(ProgressiveRefiner(wheel.geometry, *sobol, *filter, low_spp,
+                               {.initial_spp = initial, .max_spp = 4})
+                .render(50),
+            "progressive from " + std::to_string(initial));
+    }
   }
 }
 

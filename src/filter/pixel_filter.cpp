@@ -28,6 +28,19 @@ double GaussianFilter::profile(double x) const {
   return normalisation_ * (std::exp(-x * x / (2 * sigma * sigma)) - std::exp(-4.5));
 }
 
+MitchellFilter::MitchellFilter(double radius) : PixelFilter(radius) {
+  // h = g(x)·g(y): its negative lobes are where one factor is negative, its positive lobe where
+  // both have one sign. With P and N the 1D masses of g above and below zero, that is 2PN
+  // against P² + N². The midpoint rule on 4096 panels is far finer than the share needs.
+  constexpr int panels = 4096;
+  double positive = 0, negative = 0;
+  for (int i = 0; i < panels; ++i) {
+    const double g = profile(-radius + (i + 0.5) * 2 * radius / panels) * 2 * radius / panels;
+    (g > 0 ? positive : negative) += std::abs(g);
+  }
+  negative_share_ = 2 * positive * negative / (positive * positive + negative * negative);
+}
+
 double MitchellFilter::profile(double x) const {
   const double s = 2.0 / radius();  // maps the radius onto the kernel's support of 2
   const double a = std::abs(x) * s;

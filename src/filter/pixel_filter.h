@@ -27,6 +27,9 @@ class PixelFilter {
   // Whether h is the same everywhere on the support, so that Σ f·h / Σ h is a plain mean and
   // an integrator may skip the weights.
   virtual bool uniform() const { return false; }
+  // The mass of h's negative lobes over that of its positive lobe, on the support square: 0 for
+  // a filter that is nowhere negative. Integrators guard their estimate by it (positive_lobe.h).
+  virtual double negative_share() const { return 0; }
 
  private:
   double radius_;
@@ -63,9 +66,13 @@ class GaussianFilter final : public PixelFilter {
 // negative lobes, so a pixel's weight sum can fall below its sample count.
 class MitchellFilter final : public PixelFilter {
  public:
-  explicit MitchellFilter(double radius = 2.0) : PixelFilter(radius) {}
+  explicit MitchellFilter(double radius = 2.0);
   std::string name() const override { return "mitchell"; }
   double profile(double x) const override;
+  double negative_share() const override { return negative_share_; }
+
+ private:
+  double negative_share_;
 };
 
 // A filter of the table: its name and help line, the radius it takes when none is given, and

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/hash.h"
+#include "filter/positive_lobe.h"
 #include "render/tile_loop.h"
 
 namespace shutter {
@@ -50,10 +51,12 @@ void FrameRenderer::render_packet(const TracedFrame& traced, std::int64_t frame,
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
   const double support = 2.0 * filter_.radius();
   const bool plain_mean = filter_.uniform();
+  const double negative_share = filter_.negative_share();
   std::size_t placed[packet_size] = {};
   // Sums in double: at reference sample counts (65,536 spp) float sums drift by 1e-3.
   double sum[packet_size][3] = {};
   double weight[packet_size] = {};
+  PositiveLobe lobes[packet_size];  // only for filters with negative lobes
   const auto pattern_start = FrameMeter::Clock::now();
   // The keys first, in a loop of their own: each is a chain of multiplications, and apart
   // from the pattern calls the sixteen chains run side by side.
@@ -102,12 +105,16 @@ void FrameRenderer::render_packet(const TracedFrame& traced, std::int64_t frame,
       sum[lane][1] += w * c.g;
       sum[lane][2] += w * c.b;
       weight[lane] += w;
+      if (negative_share > 0) lobes[lane].add(c, w);
     }
   }
   for (int lane = 0; lane < packet_size; ++lane) {
     const int px = bx + lane % packet_side, py = by + lane / packet_side;
     if (px >= width || py >= height) continue;
-    if (weight[lane] > 0) {
+    if (negative_share > 0) {
+      image.at(px, py) = guarded_estimate(sum[lane], weight[lane], lobes[lane], negative_share)
+                             .value_or(geometry_.scene().background);
+    } else if (weight[lane] > 0) {
       const double inv = 1.0 / weight[lane];
       image.at(px, py) = {static_cast<float>(sum[lane][0] * inv),
                           static_cast<float>(sum[lane][1] * inv),

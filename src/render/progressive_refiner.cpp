@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/hash.h"
+#include "filter/positive_lobe.h"
 #include "render/refinement_criteria.h"
 #include "render/tile_loop.h"
 #include "render/traced_frame.h"
@@ -18,6 +19,7 @@ namespace shutter {
 struct ProgressivePixel {
   double sum[3] = {};
   double weight = 0;
+  PositiveLobe lobe;  // only for filters with negative lobes
   SampleSummary summary;
   int count = 0;
 };
@@ -62,6 +64,7 @@ class ProgressiveFrame {
         most_(static_cast<std::size_t>(config.adaptive.max_spp)),
         support_(2.0 * config.filter.radius()),
         plain_mean_(config.filter.uniform()),
+        negative_share_(config.filter.negative_share()),
         pixels_(pixels) {
     pixels_.resize(static_cast<std::size_t>(width_) * height_);  // reset tile by tile
   }
@@ -105,6 +108,7 @@ class ProgressiveFrame {
   std::size_t initial_, most_;
   double support_;
   bool plain_mean_;
+  double negative_share_;
   std::vector<ProgressivePixel>& pixels_;
   std::vector<char> refine_;
   tbb::enumerable_thread_specific<TileBuffers> buffers_;
@@ -155,6 +159,7 @@ std::size_t ProgressiveFrame::round(const TileRect& tile, TileBuffers& b, TileCo
     s.sum[1] += w * b.values[i].color.g;
     s.sum[2] += w * b.values[i].color.b;
     s.weight += w;
+    if (negative_share_ > 0) s.lobe.add(b.values[i].color, w);
     s.summary.add(b.values[i]);
   }
   counters.samples += b.film.size();
@@ -237,10 +242,15 @@ void ProgressiveFrame::refinement_phase(FrameMeter& meter, Image& image, Image* 
     for (int y = tile.y0; y < tile.y1; ++y) {
       for (int x = tile.x0; x < tile.x1; ++x) {
         const ProgressivePixel& s = state(x, y);
-        image.at(x, y) = s.weight > 0 ? Color{static_cast<float>(s.sum[0] / s.weight),
-                                              static_cast<float>(s.sum[1] / s.weight),
-                                              static_cast<float>(s.sum[2] / s.weight)}
-                                      : background;
+        if (negative_share_ > 0) {
+          image.at(x, y) =
+              guarded_estimate(s.sum, s.weight, s.lobe, negative_share_).value_or(background);
+        } else {
+          image.at(x, y) = s.weight > 0 ? Color{static_cast<float>(s.sum[0] / s.weight),
+                                                static_cast<float>(s.sum[1] / s.weight),
+                                                static_cast<float>(s.sum[2] / s.weight)}
+                                        : background;
+        }
         if (map) {
           const float depth = most_ > initial_
                                   ? static_cast<float>(s.count - c_.adaptive.initial_spp) /
