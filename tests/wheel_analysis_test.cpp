@@ -6,14 +6,15 @@
 #include <numbers>
 #include <sstream>
 
-#include "objects/wheel.h"
 #include "analysis/fence_analyser.h"
 #include "analysis/temporal_alias.h"
 #include "analysis/wheel_analyser.h"
+#include "io/image_file.h"
+#include "objects/scene_loader.h"
+#include "objects/wheel.h"
 #include "render/exact_renderer.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
-#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -246,7 +247,28 @@ TEST(AnalyzeCommand, MeasuresARenderedVideoAgainstItsScene) {
                            " --columns 1 --label one --label two --readout " + scene + " -o " +
                            (dir / "panels_%04d.png"));
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_TRUE(std::filesystem::exists(dir / "panels_0007.png"));
+  // The captions land where they go and nowhere else: against the same montage without them,
+  // pixels change in each panel's label band (top) and readout band (bottom), and none between.
+  r = testing::run_shutter("montage " + (dir / "wheel.mkv") + " " + (dir / "wheel.mkv") +
+                           " --columns 1 -o " + (dir / "plain_%04d.png"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Image captioned = read_image(dir / "panels_0007.png");
+  const Image plain = read_image(dir / "plain_0007.png");
+  ASSERT_EQ(captioned.width(), plain.width());
+  ASSERT_EQ(captioned.height(), plain.height());
+  const int panel = plain.height() / 2;
+  auto changed = [&](int panel_index, int y0, int y1) {
+    int count = 0;
+    for (int y = panel_index * panel + y0; y < panel_index * panel + y1; ++y) {
+      for (int x = 0; x < plain.width(); ++x) count += !(captioned.at(x, y) == plain.at(x, y));
+    }
+    return count;
+  };
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT(changed(i, 0, panel / 3), 30) << "label of panel " << i;
+    EXPECT_GT(changed(i, 2 * panel / 3, panel), 30) << "readout of panel " << i;
+    EXPECT_EQ(changed(i, panel / 3 + 2, 2 * panel / 3 - 6), 0) << "between, panel " << i;
+  }
   r = testing::run_shutter("montage " + (dir / "wheel.mkv") + " --label a --label b -o " +
                            (dir / "bad.mkv"));
   EXPECT_EQ(r.status, 2);

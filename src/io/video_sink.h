@@ -17,11 +17,10 @@ struct VideoSettings {
   int height = 0;
   double fps = 24;
   int crf = 18;  // H.264 constant rate factor: 0 best, 51 worst
-  // x264's speed against compression. A render shares the cores with the encoder, and at CRF
-  // 18 "ultrafast" costs 2.2-2.5 ms of CPU per distinct 640x360 wheel frame where "veryfast"
-  // costs 5.8-6.1, and keeps closer to the frames (43.1 dB against 39.4, and less added
-  // flicker: no adaptive quantisation trades fidelity for perceived detail); its files are
-  // about 1.7 times larger.
+  // x264's speed against compression. A render shares the cores with the encoder, and
+  // "ultrafast" costs far less CPU a frame than "veryfast" and keeps closer to the frames (no
+  // adaptive quantisation trades fidelity for perceived detail), for larger files: the
+  // figures are in docs/performance.md.
   std::string preset = "ultrafast";
 };
 
