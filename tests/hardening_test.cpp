@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "io/video_reader.h"
 #include "objects/scene_loader.h"
 #include "test_support.h"
 
@@ -90,6 +91,44 @@ TEST(Hardening, AnalysersRefuseRingsWindowsAndRangesThatMeanNothing) {
   expect_refused("convergence --n-min 64 --n-max 16", "--n-max");
   expect_refused("convergence --n-min 16 --n-max 16", "two sample counts");
   EXPECT_EQ(testing::run_shutter(wheel + " --radius 10").status, 0);
+}
+
+// A 61-byte PNG whose header declares 60000x60000 pixels made compare allocate 43 GB and die;
+// the declared size is checked first.
+TEST(Hardening, AnImageDeclaringAHugeSizeIsRefusedBeforeItIsAllocated) {
+  const testing::TempDir dir;
+  auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
+                       static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    std::uint32_t crc = 0xffffffffu;  // PNG's CRC-32, bit by bit
+    for (unsigned char byte : body) {
+      crc ^= byte;
+      for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    crc ^= 0xffffffffu;
+    return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
+  };
+  const std::string header = be32(60000) + be32(60000) + std::string("\x08\x02\x00\x00\x00", 5);
+  std::ofstream(dir / "huge.png", std::ios::binary)
+      << "\x89PNG\r\n\x1a\n" + chunk("IHDR", header) +
+             chunk("IDAT", std::string("\x78\x9c\x03\x00", 4)) + chunk("IEND", "");
+  expect_refused("compare " + (dir / "huge.png") + " " + (dir / "huge.png"),
+                 "declares 60000x60000");
+  expect_refused("encode " + (dir / "huge.png") + " -o " + (dir / "v.mkv"), "declares 60000x60000");
+}
+
+// A 1000-fps FFV1 video read back with no average rate, so readers took it for 24 fps.
+TEST(Hardening, AThousandFramesASecondSurviveTheRoundTrip) {
+  const testing::TempDir dir;
+  std::ofstream(dir / "fast.toml")
+      << "[animation]\nfps = 1000\nframes = 12\n[[wheel]]\nspeed = 3\n";
+  const auto r = testing::run_shutter("render " + (dir / "fast.toml") +
+                                      " --resolution 32x18 -q -o " + (dir / "fast.mkv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_DOUBLE_EQ(VideoReader(dir / "fast.mkv").fps(), 1000.0);
 }
 
 }  // namespace

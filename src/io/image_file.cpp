@@ -54,6 +54,13 @@ Image read_image(const std::string& path) {
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels < 1) {
     throw InputError(path + ": not an image with pixels");
   }
+  // The header's size is checked before anything is allocated for it: a 69-byte PNG can
+  // declare 60000x60000 pixels.
+  if (spec.width > max_image_side || spec.height > max_image_side) {
+    throw InputError(path + ": declares " + std::to_string(spec.width) + "x" +
+                     std::to_string(spec.height) + " pixels; images up to " +
+                     std::to_string(max_image_side) + " on a side are read");
+  }
   const int channels = std::min(spec.nchannels, 3);
   const bool linear = spec.format.is_floating_point();
   const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;

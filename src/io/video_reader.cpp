@@ -7,6 +7,7 @@ extern "C" {
 }
 
 #include "core/error.h"
+#include "io/image_file.h"
 #include "io/libav_error.h"
 
 namespace shutter {
@@ -69,6 +70,12 @@ VideoReader::VideoReader(const std::string& path) : state_(std::make_unique<Stat
   const AVCodec* codec = nullptr;
   s.stream = av_find_best_stream(s.format, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
   if (s.stream < 0 || !codec) throw InputError(path + ": no decodable video stream");
+  const AVCodecParameters* declared = s.format->streams[s.stream]->codecpar;
+  if (declared->width > max_image_side || declared->height > max_image_side) {
+    throw InputError(path + ": declares " + std::to_string(declared->width) + "x" +
+                     std::to_string(declared->height) + " pixels; videos up to " +
+                     std::to_string(max_image_side) + " on a side are read");
+  }
   s.decoder = avcodec_alloc_context3(codec);
   check_libav(avcodec_parameters_to_context(s.decoder, s.format->streams[s.stream]->codecpar),
               "reading " + path);
@@ -82,7 +89,11 @@ VideoReader::~VideoReader() = default;
 int VideoReader::width() const { return state_->decoder->width; }
 int VideoReader::height() const { return state_->decoder->height; }
 double VideoReader::fps() const {
-  return av_q2d(state_->format->streams[state_->stream]->avg_frame_rate);
+  // Matroska stores no average rate for short or fast streams (a 1000 fps FFV1 file reads back
+  // as 0/0); the stream's base rate is then the rate it was written at.
+  const AVStream* stream = state_->format->streams[state_->stream];
+  const double average = av_q2d(stream->avg_frame_rate);
+  return average > 0 ? average : av_q2d(stream->r_frame_rate);
 }
 std::string VideoReader::codec_name() const { return state_->decoder->codec->name; }
 
