@@ -93,6 +93,22 @@ TEST(Hardening, AnalysersRefuseRingsWindowsAndRangesThatMeanNothing) {
   EXPECT_EQ(testing::run_shutter(wheel + " --radius 10").status, 0);
 }
 
+// Resuming at another resolution mixed two renders' frames in one sequence, exit 0.
+TEST(Hardening, ResumeRefusesFramesOfAnotherSize) {
+  const testing::TempDir dir;
+  const std::string out = " -q -o " + (dir / "f_%04d.exr");
+  auto r =
+      testing::run_shutter("render " + scene_path() + " --frames 0-1 --resolution 32x18" + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  expect_refused("render " + scene_path() + " --frames 0-3 --resolution 64x36 --resume" + out,
+                 "another render");
+  EXPECT_FALSE(std::filesystem::exists(dir / "f_0002.exr"));
+  r = testing::run_shutter("render " + scene_path() + " --frames 0-3 --resolution 32x18 --resume" +
+                           out);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "f_0003.exr"));
+}
+
 // A 61-byte PNG whose header declares 60000x60000 pixels made compare allocate 43 GB and die;
 // the declared size is checked first.
 TEST(Hardening, AnImageDeclaringAHugeSizeIsRefusedBeforeItIsAllocated) {

@@ -99,15 +99,26 @@ Shutter render_shutter(const RenderOptions& o, const Scene& scene) {
 }
 
 // The frames of the range, less those already complete on disk when resuming. Files appear only
-// when complete (written under a temporary name, then renamed), so existing means finished.
-std::vector<std::int64_t> frames_to_render(const RenderOptions& o, const FrameRange& range) {
+// when complete (written under a temporary name, then renamed), so existing means finished; a
+// finished frame of another size is another render's, and resuming would mix the two.
+std::vector<std::int64_t> frames_to_render(const RenderOptions& o, const FrameRange& range,
+                                           const RenderSettings& settings) {
   const auto pattern = FramePattern::parse(o.output);
   if (o.resume && !pattern) {
     throw InputError("--resume needs an image-sequence output such as frame_%04d.exr");
   }
   std::vector<std::int64_t> frames;
   for (std::int64_t f = range.first; f <= range.last; ++f) {
-    if (o.resume && std::filesystem::exists(pattern->path(f))) continue;
+    if (o.resume && std::filesystem::exists(pattern->path(f))) {
+      const auto [w, h] = read_image_size(pattern->path(f));
+      if (w != settings.width || h != settings.height) {
+        throw InputError("--resume: " + pattern->path(f) + " is " + std::to_string(w) + "x" +
+                         std::to_string(h) + " but this render is " +
+                         std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                         ": it belongs to another render");
+      }
+      continue;
+    }
     frames.push_back(f);
   }
   return frames;
@@ -209,11 +220,14 @@ void check_distinct_outputs(const RenderOptions& o) {
 }
 
 void run_render(const RenderOptions& o) {
+  // First of all, so that a signal at any moment after this finds the handler: a SIGTERM
+  // between opening the output and rendering once killed the process and left the partial file.
+  catch_stop_signals();
   check_distinct_outputs(o);
   const Scene scene = load_scene(o.scene);
   const RenderSettings settings = render_settings(o, scene);
   const std::vector<std::int64_t> frames =
-      frames_to_render(o, parse_frame_range(o.frames, scene.animation.frames));
+      frames_to_render(o, parse_frame_range(o.frames, scene.animation.frames), settings);
   check_refinement_map(o, frames.size());
   const auto pattern = make_pattern(o.pattern);
   const auto filter = make_filter(o.filter, o.filter_radius);
@@ -239,7 +253,6 @@ void run_render(const RenderOptions& o) {
   const auto map_pattern = FramePattern::parse(o.adaptive.refinement_map);
   ProgressLine progress(o.quiet, static_cast<std::int64_t>(frames.size()));
   RunStats run;
-  catch_stop_signals();
   const SequenceResult result = render_sequence(
       *renderer, frames, *sink,
       [&](const FrameRecord& r) {

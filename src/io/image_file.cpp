@@ -47,6 +47,12 @@ void write_image(const std::string& path, const Image& image) {
   write_whole_file(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
+std::pair<int, int> read_image_size(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError("cannot read " + path + ": " + OIIO::geterror());
+  return {in->spec().width, in->spec().height};
+}
+
 Image read_image(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError("cannot read " + path + ": " + OIIO::geterror());

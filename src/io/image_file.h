@@ -15,5 +15,7 @@ void write_image(const std::string& path, const Image& image);
 
 // Reads an image as linear RGB: 8-bit files are taken to be sRGB, float files linear.
 Image read_image(const std::string& path);
+// An image file's width and height, from its header alone.
+std::pair<int, int> read_image_size(const std::string& path);
 
 }  // namespace shutter
