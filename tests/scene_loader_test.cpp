@@ -61,7 +61,22 @@ TEST(SceneLoader, WrongTypeNamesLineAndKey) {
 TEST(SceneLoader, UnknownKeyNamesLineAndKey) {
   const std::string e = error_of("[[wheel]]\nradius = 1.0\nspokez = 8\n");
   EXPECT_NE(e.find("bad.toml:3:"), std::string::npos) << e;
-  EXPECT_NE(e.find("wheel[0].spokez: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("wheel[0].spokez: unknown key; did you mean spokes?"), std::string::npos) << e;
+  // A key near no valid one gets no guess.
+  const std::string far = error_of("[[wheel]]\nflange = 8\n");
+  EXPECT_NE(far.find("wheel[0].flange: unknown key"), std::string::npos) << far;
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+}
+
+// Every option family's unknown name gets the nearest valid one, and the list.
+TEST(NamedTables, AnUnknownNameSuggestsTheNearestAndListsTheChoices) {
+  const auto r = testing::run_shutter("render " + source_path("scenes/wagon_wheel.toml") +
+                                      " --criteria contrst -o x.mkv");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--criteria contrst: unknown; did you mean contrast? The choices: "
+                          "contrast, variance, object, signature, trace-hash"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(SceneLoader, OutOfRangeValueNamesLineAndKey) {

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/name_list.h"
+#include "core/nearest_name.h"
 
 namespace shutter {
 
@@ -26,7 +27,9 @@ class NamedTable {
   const Entry& at(std::string_view name) const {
     const auto it = std::ranges::find(entries_, name, &Entry::name);
     if (it == entries_.end()) {
-      throw InputError(option_ + " " + std::string(name) + ": unknown; choose one of " +
+      const std::string suggestion = did_you_mean(name, names());
+      throw InputError(option_ + " " + std::string(name) + ": unknown" +
+                       (suggestion.empty() ? "." : suggestion) + " The choices: " +
                        join(names()));
     }
     return *it;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/nearest_name.h"
 
 namespace shutter {
 
@@ -165,7 +166,7 @@ std::vector<TomlReader> TomlReader::tables(const std::string& key) {
 void TomlReader::finish() const {
   for (const auto& [k, v] : table_) {
     std::string key(k.str());
-    if (!asked_.count(key)) fail_at(k.source(), key, "unknown key");
+    if (!asked_.count(key)) fail_at(k.source(), key, "unknown key" + did_you_mean(key, asked_));
   }
 }
 
