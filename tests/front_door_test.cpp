@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "io/make_sink.h"
@@ -10,13 +9,6 @@
 
 namespace shutter {
 namespace {
-
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string wheel() {
   return testing::source_path("scenes/wagon_wheel.toml");
@@ -69,7 +61,7 @@ TEST(FrontDoor, IdenticalRendersWriteByteIdenticalFilesOfEveryKind) {
     for (const auto& entry :
          std::filesystem::directory_iterator(root / "a" / kind.name.substr(1))) {
       const auto twin = root / "b" / kind.name.substr(1) / entry.path().filename();
-      EXPECT_EQ(bytes_of(entry.path()), bytes_of(twin)) << entry.path();
+      EXPECT_EQ(testing::read_file(entry.path()), testing::read_file(twin)) << entry.path();
       ++compared;
     }
     EXPECT_EQ(compared, kind.sequence ? 2 : 1) << kind.name;

@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
 #include "objects/object_kinds.h"
@@ -13,20 +11,13 @@
 namespace shutter {
 namespace {
 
-std::string read_bytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Replays the fuzzer's seeds and past findings (fuzz/corpus/, scenes/): each loads or is
 // refused with an InputError, in bounded time; under the sanitizer build, with no report.
 TEST(FuzzCorpus, EveryInputLoadsOrIsRefusedCleanly) {
   int replayed = 0;
   for (const char* folder : {"fuzz/corpus", "scenes"}) {
     for (const auto& entry : std::filesystem::directory_iterator(testing::source_path(folder))) {
-      const std::string text = read_bytes(entry.path());
+      const std::string text = testing::read_file(entry.path());
       const auto start = std::chrono::steady_clock::now();
       try {
         parse_scene(text, entry.path().filename().string());
@@ -45,7 +36,7 @@ TEST(FuzzCorpus, EveryInputLoadsOrIsRefusedCleanly) {
 // The fuzzer's dictionary knows every object kind's table and every key its reader asks for,
 // so that a new kind or key is fuzzed from the day it exists.
 TEST(FuzzCorpus, TheDictionaryHasEveryObjectKindAndKey) {
-  const std::string dictionary = read_bytes(testing::source_path("fuzz/scene.dict"));
+  const std::string dictionary = testing::read_file(testing::source_path("fuzz/scene.dict"));
   for (const ObjectKind& kind : object_kinds()) {
     EXPECT_NE(dictionary.find("\"[[" + kind.name + "]]\""), std::string::npos) << kind.name;
     const toml::table empty;

@@ -1,4 +1,3 @@
-#include "objects/wheel.h"
 #include "test_support.h"
 
 #include <sys/wait.h>
@@ -7,7 +6,11 @@
 #include <array>
 #include <atomic>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "objects/wheel.h"
 
 namespace shutter::testing {
 
@@ -53,6 +56,13 @@ Scene wheel_scene(double speed, int width, int height) {
   wheel.speed_start = wheel.speed_end = speed;
   scene.add(wheel);
   return scene;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 }  // namespace shutter::testing

@@ -13,6 +13,9 @@ inline std::string source_path(const std::string& relative) {
   return std::string(SHUTTER_SOURCE_DIR) + "/" + relative;
 }
 
+// A file's bytes, all of them ("" for a file that cannot be read).
+std::string read_file(const std::filesystem::path& path);
+
 // A fresh directory under the system's temporary folder, removed with the object.
 class TempDir {
  public:
