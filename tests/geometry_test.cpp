@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "objects/wheel.h"
 #include "objects/fence.h"
+#include "objects/wheel.h"
 #include "render/frame_scene.h"
 #include "render/scene_geometry.h"
 #include "scene/camera.h"
@@ -107,7 +107,8 @@ TEST(WheelMotionSteps, FollowAnAcceleratingWheel) {
   const FrameScene frame(geometry, open, close);
   const Wheel& w = scene.object<Wheel>(0);
   const double turned = w.angle_at(close, scene.duration()) - w.angle_at(open, scene.duration());
-  EXPECT_GE(w.motion_steps(open, close, scene.duration()) - 1, std::ceil(turned / (0.5 * std::numbers::pi)));
+  EXPECT_GE(w.motion_steps(open, close, scene.duration()) - 1,
+            std::ceil(turned / (0.5 * std::numbers::pi)));
   const double mid = 0.5 * (w.hub_radius + w.spoke_outer_x());
   const auto spokes = geometry.part("wheel[0].spokes").object_id;
   for (double tau = 0; tau <= 1.0; tau += 1.0 / 37) {
@@ -154,15 +155,18 @@ namespace {
 // project() is the inverse of ray(): a point along the ray of film position (fx, fy) at time t
 // lands back on (fx, fy). Both kinds of camera, moving, at a resolution other than the scene's.
 TEST(Camera, ProjectInvertsRay) {
-  CameraDesc pinhole{.projection = PinholeProjection{.position = {0.3, 0.9, 2}, .look_at = {-6, 0.6, -4},
-                                                      .fov_degrees = 50},
-                     .velocity = {0.2, 0, -1}};
-  CameraDesc ortho{.projection = OrthographicProjection{.center_x = 0.4, .center_y = -0.2, .height = 2.4},
-                   .velocity = {0.5, -0.25, 0}};
+  CameraDesc pinhole{
+      .projection =
+          PinholeProjection{.position = {0.3, 0.9, 2}, .look_at = {-6, 0.6, -4}, .fov_degrees = 50},
+      .velocity = {0.2, 0, -1}};
+  CameraDesc ortho{
+      .projection = OrthographicProjection{.center_x = 0.4, .center_y = -0.2, .height = 2.4},
+      .velocity = {0.5, -0.25, 0}};
   for (const CameraDesc* desc : {&pinhole, &ortho}) {
     const Camera camera(*desc, 320, 200);
     for (double t : {0.0, 0.7}) {
-      for (auto [fx, fy] : {std::pair{0.0, 0.0}, std::pair{160.5, 100.25}, std::pair{319.0, 13.0}}) {
+      for (auto [fx, fy] :
+           {std::pair{0.0, 0.0}, std::pair{160.5, 100.25}, std::pair{319.0, 13.0}}) {
         const Ray r = camera.ray(fx, fy, t);
         const Point2 back = camera.project(r.origin + r.direction * 3.7, t);
         EXPECT_NEAR(back.x, fx, 1e-9);

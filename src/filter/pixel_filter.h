@@ -9,10 +9,10 @@
 
 namespace shutter {
 
-// The spatial anti-aliasing filter h of the frame equation (docs/design.md). Each pixel's pattern is mapped onto the
-// filter's support square [-r, r]² around the pixel centre (per-pixel supports, so pixels never
-// write to each other and tiles stay independent), and each sample is weighted by h: the
-// lecture's estimate Σ f·h / Σ h. All filters here are separable, h(x, y) = g(x)·g(y).
+// The spatial anti-aliasing filter h of the frame equation (docs/design.md). Each pixel's pattern
+// is mapped onto the filter's support square [-r, r]² around the pixel centre (per-pixel supports,
+// so pixels never write to each other and tiles stay independent), and each sample is weighted by
+// h: the lecture's estimate Σ f·h / Σ h. All filters here are separable, h(x, y) = g(x)·g(y).
 class PixelFilter {
  public:
   explicit PixelFilter(double radius) : radius_(radius) {}

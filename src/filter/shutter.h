@@ -8,10 +8,10 @@
 
 namespace shutter {
 
-// The temporal filter s of the frame equation (docs/design.md): when the shutter opens and closes, as fractions of the
-// frame interval after the frame's time (a 180° shutter is open = 0, close = 0.5; a tent over
-// two frame intervals is open = -0.5, close = 1.5), and how its sensitivity varies while open.
-// open == close is the instantaneous exposure that strobes.
+// The temporal filter s of the frame equation (docs/design.md): when the shutter opens and closes,
+// as fractions of the frame interval after the frame's time (a 180° shutter is open = 0, close =
+// 0.5; a tent over two frame intervals is open = -0.5, close = 1.5), and how its sensitivity varies
+// while open. open == close is the instantaneous exposure that strobes.
 //
 // The shape is applied by importance mapping: a pattern's t in [0,1) goes through the shape's
 // inverse CDF, so samples keep equal weight, the pattern's stratification in time carries over,

@@ -20,7 +20,8 @@ struct FrameStats {
   Image refinement_map;
 };
 
-// Something that turns a frame number into a frame: the integrators of render/integrator_registry.h.
+// Something that turns a frame number into a frame: the integrators of
+// render/integrator_registry.h.
 class FrameIntegrator {
  public:
   virtual ~FrameIntegrator() = default;

@@ -21,11 +21,11 @@ struct RenderSettings {
   Shutter shutter = Shutter::from_angle(0);
 };
 
-// The `pattern` integrator (docs/design.md, the frame equation): each pixel takes n points of the pattern, keyed by
-// (seed, frame, pixel), mapped onto its filter support in space and onto the shutter in time,
-// and estimates I = Σ f·w / Σ w. Tiles of 16x16 pixels run in parallel; inside a tile rays go
-// to Embree as 4x4-pixel packets at one sample index. A pixel's value depends on nothing but
-// its own samples, so frames are bit-identical for any thread count.
+// The `pattern` integrator (docs/design.md, the frame equation): each pixel takes n points of the
+// pattern, keyed by (seed, frame, pixel), mapped onto its filter support in space and onto the
+// shutter in time, and estimates I = Σ f·w / Σ w. Tiles of 16x16 pixels run in parallel; inside a
+// tile rays go to Embree as 4x4-pixel packets at one sample index. A pixel's value depends on
+// nothing but its own samples, so frames are bit-identical for any thread count.
 class FrameRenderer final : public FrameIntegrator {
  public:
   FrameRenderer(const SceneGeometry& geometry, const Pattern& pattern, const PixelFilter& filter,

@@ -7,9 +7,9 @@
 
 namespace shutter {
 
-// A 2D pattern made 3D by padding (docs/sampling.md): its (x, y) points, and times from an independent,
-// shuffled 1D stratification of the shutter (one time in each of n slabs, in random order).
-// Space and time are each well stratified, but not jointly: whether that matters on moving
+// A 2D pattern made 3D by padding (docs/sampling.md): its (x, y) points, and times from an
+// independent, shuffled 1D stratification of the shutter (one time in each of n slabs, in random
+// order). Space and time are each well stratified, but not jointly: whether that matters on moving
 // edges is what the charts compare against joint 3D.
 class PaddedPattern final : public Pattern {
  public:
