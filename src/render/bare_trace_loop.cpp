@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "core/hash.h"
-#include "render/frame_scene.h"
-#include "render/packet_tracer.h"
+#include "render/traced_frame.h"
 #include "scene/camera.h"
 
 namespace shutter {
@@ -30,10 +29,9 @@ BareTraceResult time_bare_trace_loop(const SceneGeometry& geometry, const Patter
   const int width = settings.width, height = settings.height;
   const auto spp = static_cast<std::size_t>(settings.samples_per_pixel);
   const Camera camera(geometry.scene().camera, width, height);
-  const Shutter& shutter = settings.shutter;
-  const auto [open, close] = shutter.interval_of(frame, geometry.scene().frame_duration());
-  const FrameScene scene(geometry, open, close);
-  const PacketTracer tracer(scene, camera, shutter, open, close);
+  FrameMeter untimed;  // the loop times itself, below
+  const TracedFrame traced(geometry, camera, settings.shutter, frame, untimed);
+  const PacketTracer& tracer = traced.tracer();
   const double support = 2.0 * filter_radius;
 
   // Prepared outside the timing: the packets the renderer would build, block by block.
@@ -53,10 +51,7 @@ BareTraceResult time_bare_trace_loop(const SceneGeometry& geometry, const Patter
         PreparedPacket& p = packets[static_cast<std::size_t>(block) * spp + k];
         p.valid[lane] = k < placed ? -1 : 0;
         if (!p.valid[lane]) continue;
-        tracer.prepare(p.rays, lane,
-                       {.x = px + 0.5 + (points[k].x - 0.5) * support,
-                        .y = py + 0.5 + (points[k].y - 0.5) * support,
-                        .u = points[k].t});
+        tracer.prepare(p.rays, lane, film_sample(px, py, points[k], support));
         ++rays;
       }
     }
@@ -75,7 +70,7 @@ BareTraceResult time_bare_trace_loop(const SceneGeometry& geometry, const Patter
         hit.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
         hit.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
       }
-      scene.intersect(packets[i].valid, hit);
+      traced.scene().intersect(packets[i].valid, hit);
     }
   });
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
