@@ -26,4 +26,8 @@ while read -r name _rmse _fraction _exact arguments; do
   rm -rf "$golden"
   mv "$staging/$name" "$golden"
 done < tests/golden/cases.txt
-echo "goldens written to tests/golden/; review with git diff --stat tests/golden before committing"
+# The CPU design they were made on, as tests/golden_cases.cpp this_cpu() reads it: frames are
+# bit-identical to them there.
+awk -F': ' '/^vendor_id/ {v = $2} /^cpu family/ {f = $2} /^model\t/ {m = $2} /^$/ {exit}
+            END {print v " family " f " model " m}' /proc/cpuinfo > tests/golden/cpu.txt
+echo "goldens written to tests/golden/ (on $(cat tests/golden/cpu.txt)); review with git diff --stat tests/golden before committing"

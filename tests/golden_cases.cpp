@@ -59,4 +59,25 @@ std::vector<GoldenCase> read_golden_cases() {
   return cases;
 }
 
+std::string golden_cpu() {
+  std::ifstream in(source_path("tests/golden/cpu.txt"));
+  std::string cpu;
+  std::getline(in, cpu);
+  return cpu;
+}
+
+// "vendor_id family F model M": the fields that tell one CPU design from another, in the
+// format scripts/update-golden.sh writes.
+std::string this_cpu() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, vendor, family, model;
+  auto value = [&] { return line.substr(line.find(':') + 2); };
+  while (std::getline(in, line) && line.find(':') != std::string::npos) {
+    if (line.starts_with("vendor_id")) vendor = value();
+    if (line.starts_with("cpu family")) family = value();
+    if (line.starts_with("model\t")) model = value();
+  }
+  return vendor + " family " + family + " model " + model;
+}
+
 }  // namespace shutter::testing

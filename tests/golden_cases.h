@@ -32,6 +32,14 @@ struct GoldenCase {
 // Throws with the line on a malformed file.
 std::vector<GoldenCase> read_golden_cases();
 
+// The CPU the goldens were rendered on (tests/golden/cpu.txt, written by
+// scripts/update-golden.sh), and this machine's, both as /proc/cpuinfo names them: vendor and
+// model. Embree's kernels start from the CPU's approximate reciprocal (rcpps), whose last bits
+// differ between CPU designs, so a ray that grazes an edge may hit on one and miss on another:
+// frames are bit-identical on the goldens' CPU, and only within the seed noise elsewhere.
+std::string golden_cpu();
+std::string this_cpu();
+
 // How GoogleTest names a case in its messages.
 inline void PrintTo(const GoldenCase& c, std::ostream* out) {
   *out << c.name;

@@ -1,18 +1,18 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 
 #include "analysis/image_metrics.h"
 #include "frame_comparison.h"
 #include "golden_cases.h"
 #include "io/image_file.h"
+#include "objects/scene_loader.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
-#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -59,8 +59,8 @@ std::optional<GoldenFailure> golden_failure(const GoldenCase& c, std::int64_t fr
   std::filesystem::create_directories("golden_diffs");
   const std::string diff = numbered("golden_diffs/" + c.name + "_frame_", frame);
   testing::write_difference(diff, image, golden);
-  const bool within_noise = result.rmse <= c.rmse_tolerance &&
-                            result.failing_fraction <= c.failing_fraction_tolerance;
+  const bool within_noise =
+      result.rmse <= c.rmse_tolerance && result.failing_fraction <= c.failing_fraction_tolerance;
   char text[320];
   std::snprintf(text, sizeof text,
                 "frame %lld is not bit-identical to its golden frame; it is %s the seed-to-seed "
@@ -68,8 +68,7 @@ std::optional<GoldenFailure> golden_failure(const GoldenCase& c, std::int64_t fr
                 "%.2f%%), worst %.4f at pixel (%d, %d); difference (x10) in ",
                 static_cast<long long>(frame), within_noise ? "within" : "beyond", result.rmse,
                 c.rmse_tolerance, 100 * result.failing_fraction, GoldenCase::pixel_tolerance,
-                100 * c.failing_fraction_tolerance, result.max_error, result.max_x,
-                result.max_y);
+                100 * c.failing_fraction_tolerance, result.max_error, result.max_x, result.max_y);
   return GoldenFailure{c.name + " " + text + std::filesystem::absolute(diff).string(),
                        within_noise};
 }
@@ -81,9 +80,17 @@ TEST_P(GoldenRegression, EveryFrameMatchesItsGoldenAndTheExactReference) {
   testing::TempDir dir;
   const auto render = testing::run_shutter(c.render_command() + " -o " + (dir / "frame_%04d.exr"));
   ASSERT_EQ(render.status, 0) << render.output;
+  // Off the goldens' CPU (golden_cases.h golden_cpu) a frame need only be within the noise.
+  const bool goldens_cpu = testing::this_cpu() == testing::golden_cpu();
   for (std::int64_t f = c.first_frame(); f <= c.last_frame(); ++f) {
     if (const auto failure = golden_failure(c, f, read_image(frame_file(dir.path(), f)))) {
-      ADD_FAILURE() << failure->message;
+      if (goldens_cpu || !failure->within_noise) {
+        ADD_FAILURE() << failure->message;
+      } else {
+        std::printf("%s (this CPU, %s, is not the goldens', %s: allowed)\n",
+                    failure->message.c_str(), testing::this_cpu().c_str(),
+                    testing::golden_cpu().c_str());
+      }
     }
   }
   if (!c.exact_tolerance) return;
@@ -133,10 +140,12 @@ TEST(GoldenRegressionGuard, ABrokenTimeAxisFailsEveryFrameAndBeyondNoiseWhereThe
   const auto filter = make_filter("box");
   int width = 0, height = 0;
   ASSERT_EQ(std::sscanf(c.option("--resolution").c_str(), "%dx%d", &width, &height), 2);
-  const RenderSettings settings{.width = width, .height = height,
-                                .samples_per_pixel = std::stoi(c.option("--spp")),
-                                .seed = std::stoull(c.option("--seed")),
-                                .shutter = Shutter(0, std::stod(c.option("--shutter-angle")) / 360)};
+  const RenderSettings settings{
+      .width = width,
+      .height = height,
+      .samples_per_pixel = std::stoi(c.option("--spp")),
+      .seed = std::stoull(c.option("--seed")),
+      .shutter = Shutter(0, std::stod(c.option("--shutter-angle")) / 360)};
   const FrameRenderer good(geometry, *jittered, *filter, settings);
   const FrameRenderer bad(geometry, broken, *filter, settings);
   for (std::int64_t f = c.first_frame(); f <= c.last_frame(); ++f) {
