@@ -4,7 +4,9 @@
 #include <fstream>
 #include <string>
 
+#include "analysis/image_metrics.h"
 #include "core/error.h"
+#include "io/image_file.h"
 #include "io/video_reader.h"
 #include "objects/scene_loader.h"
 #include "test_support.h"
@@ -145,6 +147,87 @@ TEST(Hardening, AThousandFramesASecondSurviveTheRoundTrip) {
                                       " --resolution 32x18 -q -o " + (dir / "fast.mkv"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_DOUBLE_EQ(VideoReader(dir / "fast.mkv").fps(), 1000.0);
+}
+
+// The RMSE of `scene`'s frame 3 at 64x36 rendered with Sobol' 64 spp against the exact
+// reference, both rendered by the binary from a scene text.
+double sampled_against_exact(const testing::TempDir& dir, const std::string& name,
+                             const std::string& scene) {
+  std::ofstream(dir / (name + ".toml")) << scene;
+  const std::string render = "render " + (dir / (name + ".toml")) +
+                             " --frames 3 --resolution 64x36 --shutter-angle 360 -q ";
+  const auto sampled = testing::run_shutter(render + "--pattern sobol --spp 64 -o " +
+                                            (dir / (name + "_s_%04d.exr")));
+  const auto exact =
+      testing::run_shutter(render + "--integrator exact -o " + (dir / (name + "_e_%04d.exr")));
+  EXPECT_EQ(sampled.status, 0) << sampled.output;
+  EXPECT_EQ(exact.status, 0) << exact.output;
+  return frame_error(read_image(dir / (name + "_s_0003.exr")),
+                     read_image(dir / (name + "_e_0003.exr")))
+      .rmse;
+}
+
+// Float rays and geometry far from the origin: a wheel a million units out, camera beside it,
+// gave RMSE 0.095 against exact (0.003 at the origin), and a wheel a micron across there
+// rendered as background. Embree's space is now centred on the camera.
+TEST(Hardening, AWheelFarFromTheOriginRendersAsWellAsAtTheOrigin) {
+  const testing::TempDir dir;
+  auto wheel_at = [](const std::string& centre, double size) {
+    auto scaled = [&](double f) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", f * size);
+      return std::string(text);
+    };
+    return "[camera]\ntype = \"orthographic\"\ncenter = " + centre + "\nheight = " + scaled(2.4) +
+           "\n[[wheel]]\ncenter = " + centre + "\nradius = " + scaled(1) +
+           "\nrim_width = " + scaled(0.08) + "\nhub_radius = " + scaled(0.16) +
+           "\nspoke_width = " + scaled(0.06) + "\nspeed = 2.5\n";
+  };
+  const double at_origin = sampled_against_exact(dir, "origin", wheel_at("[0, 0]", 1));
+  EXPECT_LT(at_origin, 0.01);
+  EXPECT_LT(sampled_against_exact(dir, "far", wheel_at("[1e6, 0]", 1)), 1.5 * at_origin);
+  EXPECT_LT(sampled_against_exact(dir, "tiny", wheel_at("[1e6, 1e6]", 1e-6)), 1.5 * at_origin);
+}
+
+// Orthographic rays started at z = 1e4, so a fence beyond it was invisible, and a camera moving
+// along its view axis lost the wheel once it had passed it; that motion changes nothing seen.
+TEST(Hardening, TheOrthographicCameraSeesEveryZAndIgnoresMotionAlongIt) {
+  const testing::TempDir dir;
+  EXPECT_LT(sampled_against_exact(dir, "deep",
+                                  "[camera]\ntype = \"orthographic\"\nheight = 3\n"
+                                  "[[fence]]\norigin = [-3, -1, 20000]\n"),
+            0.05);
+  const std::string moving =
+      "[camera]\ntype = \"orthographic\"\nvelocity = [0, 0, -1e6]\n"
+      "[animation]\nframes = 300\n[[wheel]]\nspeed = 1\n";
+  const std::string still = "[animation]\nframes = 300\n[[wheel]]\nspeed = 1\n";
+  std::ofstream(dir / "moving.toml") << moving;
+  std::ofstream(dir / "still.toml") << still;
+  for (const char* integrator : {"pattern", "exact"}) {
+    for (const char* name : {"moving", "still"}) {
+      const auto r =
+          testing::run_shutter("render " + (dir / (std::string(name) + ".toml")) +
+                               " --frames 250 --resolution 64x36 --integrator " + integrator +
+                               " -q -o " + (dir / (std::string(name) + "_%04d.exr")));
+      ASSERT_EQ(r.status, 0) << r.output;
+    }
+    EXPECT_TRUE(read_image(dir / "moving_0250.exr") == read_image(dir / "still_0250.exr"))
+        << integrator;
+  }
+}
+
+// 1024 thin spokes at 30 rev/s took the exact integrator 175 s a frame at 64x36; at 640x360 it
+// would take hours. It is refused at once, with its estimate.
+TEST(Hardening, AnExactFrameOfHoursIsRefusedWithItsEstimate) {
+  const testing::TempDir dir;
+  std::ofstream(dir / "slow.toml")
+      << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius = 0.2\nspeed = 30\n";
+  expect_refused("render " + (dir / "slow.toml") +
+                     " --integrator exact --shutter-angle 360 "
+                     "--frames 3 -q -o " +
+                     (dir / "slow_%04d.exr"),
+                 "frame 3: the exact integrator would compute some");
+  EXPECT_FALSE(std::filesystem::exists(dir / "slow_0003.exr"));
 }
 
 }  // namespace

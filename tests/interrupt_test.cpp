@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 #include <vector>
 
@@ -49,9 +50,21 @@ std::size_t count_frames(const std::filesystem::path& dir) {
 // About 0.2 s a frame on two cores.
 std::vector<std::string> render_arguments(const std::string& output,
                                           const std::string& frames = "20-31") {
-  return {"render", testing::source_path("scenes/wagon_wheel.toml"), "--resolution", "96x54",
-          "--spp", "2048", "--shutter-angle", "360", "--frames", frames, "--seed", "4", "-q",
-          "-o", output};
+  return {"render",
+          testing::source_path("scenes/wagon_wheel.toml"),
+          "--resolution",
+          "96x54",
+          "--spp",
+          "2048",
+          "--shutter-angle",
+          "360",
+          "--frames",
+          frames,
+          "--seed",
+          "4",
+          "-q",
+          "-o",
+          output};
 }
 
 // SIGINT halfway: the finished frames stay complete, nothing partial is left, the exit status
@@ -79,7 +92,9 @@ TEST(Interrupt, SigintKeepsFinishedFramesAndResumeCompletesThemIdentically) {
   resume.push_back("--resume");
   EXPECT_EQ(exit_status(start_shutter(resume)), 0);
   EXPECT_EQ(count_frames(dir.path() / "cut"), 12u);
-  EXPECT_EQ(exit_status(start_shutter(render_arguments((dir.path() / "whole" / "f_%04d.exr").string()))), 0);
+  EXPECT_EQ(
+      exit_status(start_shutter(render_arguments((dir.path() / "whole" / "f_%04d.exr").string()))),
+      0);
   for (int f = 20; f < 32; ++f) {
     char name[16];
     std::snprintf(name, sizeof name, "f_%04d.exr", f);
@@ -103,6 +118,66 @@ TEST(Interrupt, SigtermRemovesAnUnfinishedVideo) {
   EXPECT_EQ(exit_status(pid), 128 + SIGTERM);
   EXPECT_TRUE(opened) << "no partial output after 6 s";
   EXPECT_TRUE(files_in(dir.path()).empty()) << "left behind: " << files_in(dir.path()).front();
+}
+
+// A frame that would take minutes (the exact integrator on 1024 thin spokes at 30 rev/s) once
+// made SIGTERM wait for it; the stop now reaches inside the frame.
+TEST(Interrupt, SigtermStopsWithinAFrameInProgress) {
+  testing::TempDir dir;
+  std::ofstream(dir / "slow.toml")
+      << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius = 0.2\nspeed = 30\n";
+  const pid_t pid =
+      start_shutter({"render", dir / "slow.toml", "--integrator", "exact", "--resolution", "64x36",
+                     "--shutter-angle", "360", "--frames", "0", "-q", "-o", dir / "slow_%04d.png"});
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const auto signalled = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  EXPECT_EQ(exit_status(pid), 128 + SIGTERM);
+  EXPECT_LT(std::chrono::steady_clock::now() - signalled, std::chrono::seconds(5));
+  EXPECT_EQ(files_in(dir.path()).size(), 1u) << "only the scene should be left";
+}
+
+// Two SIGINTs 0.3 s apart once left the partial video: the first asked for a stop, the second
+// killed before the stop removed it. Now the first stops within a moment, and a second that
+// still finds the process alive removes the partial files before it kills.
+TEST(Interrupt, TwoSignalsInQuickSuccessionLeaveNoPartialFile) {
+  testing::TempDir dir;
+  const pid_t pid = start_shutter(render_arguments(dir / "out.mp4", "0-119"));
+  for (int wait = 0; wait < 600 && files_in(dir.path()).empty(); ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_FALSE(files_in(dir.path()).empty()) << "no partial output after 6 s";
+  kill(pid, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) ? WTERMSIG(status) == SIGINT
+                                  : WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT)
+      << status;
+  EXPECT_TRUE(files_in(dir.path()).empty()) << "left behind: " << files_in(dir.path()).front();
+}
+
+// encode and montage caught no signal and left their partial files.
+TEST(Interrupt, EncodeAndMontageRemoveTheirPartialFilesOnSigterm) {
+  testing::TempDir dir;
+  ASSERT_EQ(exit_status(start_shutter({"render", testing::source_path("scenes/wagon_wheel.toml"),
+                                       "--resolution", "640x360", "--spp", "1", "--frames", "0-47",
+                                       "-q", "-o", dir / "in.mkv"})),
+            0);
+  const std::vector<std::vector<std::string>> commands = {
+      {"encode", dir / "in.mkv", "--x264-preset", "veryslow", "-o", dir / "out.mp4"},
+      {"montage", dir / "in.mkv", dir / "in.mkv", "--x264-preset", "veryslow", "-o",
+       dir / "out.mp4"}};
+  for (const auto& command : commands) {
+    const pid_t pid = start_shutter(command);
+    for (int wait = 0; wait < 600 && files_in(dir.path()).size() < 2; ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    kill(pid, SIGTERM);
+    EXPECT_EQ(exit_status(pid), 128 + SIGTERM) << command.front();
+    EXPECT_EQ(files_in(dir.path()).size(), 1u) << command.front() << " left a partial file";
+  }
 }
 
 TEST(Interrupt, ResumeNeedsAnImageSequence) {

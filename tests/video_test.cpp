@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <vector>
 
-#include "objects/wheel.h"
 #include "core/srgb.h"
 #include "io/make_sink.h"
 #include "io/video_reader.h"
+#include "objects/wheel.h"
 #include "render/frame_renderer.h"
 #include "sampling/pattern_factory.h"
 #include "test_support.h"
@@ -26,7 +26,9 @@ std::vector<Image> render_video(const std::string& path, int frames, int width, 
   const auto pattern = make_pattern({.name = "jittered", .dims = 3});
   BoxFilter filter;
   FrameRenderer renderer(geometry, *pattern, filter,
-                         {.width = width, .height = height, .samples_per_pixel = 4,
+                         {.width = width,
+                          .height = height,
+                          .samples_per_pixel = 4,
                           .shutter = Shutter::from_angle(180)});
   auto sink = make_sink(path, {.width = width, .height = height, .fps = 24, .crf = 18});
   std::vector<Image> rendered;
@@ -117,8 +119,9 @@ TEST(Video, AnUnfinishedVideoLeavesNoFile) {
 TEST(Video, RenderCommandWritesVideosAndSequencesThatEncodeAssembles) {
   testing::TempDir dir;
   const std::string scene = testing::source_path("scenes/spinning_wheel.toml");
-  auto r = testing::run_shutter("render " + scene + " --resolution 64x36 --frames 2-6 --spp 2 -q -o " +
-                                (dir / "frame_%04d.png"));
+  auto r =
+      testing::run_shutter("render " + scene + " --resolution 64x36 --frames 2-6 --spp 2 -q -o " +
+                           (dir / "frame_%04d.png"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "frame_0002.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "frame_0006.png"));
@@ -143,8 +146,9 @@ TEST(Video, RenderCommandWritesVideosAndSequencesThatEncodeAssembles) {
 
 TEST(Video, H264RefusesOddSizesWithAClearMessage) {
   testing::TempDir dir;
-  const auto r = testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
-                                      " --resolution 63x36 --frames 0 -q -o " + (dir / "odd.mp4"));
+  const auto r =
+      testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
+                           " --resolution 63x36 --frames 0 -q -o " + (dir / "odd.mp4"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("even width and height"), std::string::npos) << r.output;
 }
@@ -155,6 +159,25 @@ TEST(Video, H264RefusesOddSizesWithAClearMessage) {
 namespace shutter {
 namespace {
 
+// libav took "file:" and "take:" for protocols: the video went to another name and the
+// rename into place failed. A '%' that is no frame number is part of the name.
+TEST(Outputs, NamesWithAColonOrAPercentAreWrittenAsGiven) {
+  testing::TempDir dir;
+  const std::string render = "render " + testing::source_path("scenes/spinning_wheel.toml") +
+                             " --resolution 32x18 --frames 0-2 -q -o ";
+  for (const char* name : {"file:x.mkv", "take:2.mkv", "100%.mp4"}) {
+    const auto r =
+        testing::run_shutter(render + "'" + name + "'", "cd '" + dir.path().string() + "' &&");
+    EXPECT_EQ(r.status, 0) << name << "\n" << r.output;
+    VideoReader video((dir.path() / name).string());
+    int frames = 0;
+    while (video.next()) ++frames;
+    EXPECT_EQ(frames, 3) << name;
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 3);
+}
+
+// Refused before rendering (io/output_check.h), naming the option and the missing folder.
 TEST(Outputs, AnUnwritablePathIsAClearErrorForEveryKind) {
   const std::string scene = testing::source_path("scenes/spinning_wheel.toml");
   for (const char* out : {"/nonexistent/dir/out.mkv", "/nonexistent/dir/out.mp4",
@@ -162,7 +185,10 @@ TEST(Outputs, AnUnwritablePathIsAClearErrorForEveryKind) {
     const auto r = testing::run_shutter("render " + scene + " --resolution 64x36 --frames 0-1 " +
                                         "--spp 1 -q -o '" + out + "'");
     EXPECT_EQ(r.status, 2) << out;
-    EXPECT_NE(r.output.find("cannot write /nonexistent/dir/"), std::string::npos) << r.output;
+    EXPECT_NE(
+        r.output.find(std::string("-o ") + out + ": the folder /nonexistent/dir does not exist"),
+        std::string::npos)
+        << r.output;
   }
 }
 
@@ -173,21 +199,20 @@ TEST(Outputs, AFullDiskIsAClearErrorAndLeavesNoFile) {
   const std::string scene = testing::source_path("scenes/wagon_wheel.toml");
   for (const char* out : {"out.mkv", "out.mp4", "f_%04d.exr", "f_%04d.png"}) {
     testing::TempDir dir;
-    const auto r = testing::run_shutter(
-        "render " + scene + " --resolution 320x180 --frames 0-3 --spp 1 -q -o '" + (dir / out) +
-            "'",
-        "trap '' XFSZ; ulimit -f 2;");
+    const auto r = testing::run_shutter("render " + scene +
+                                            " --resolution 320x180 --frames 0-3 --spp 1 -q -o '" +
+                                            (dir / out) + "'",
+                                        "trap '' XFSZ; ulimit -f 2;");
     EXPECT_EQ(r.status, 2) << out << ": " << r.output;
-    EXPECT_NE(r.output.find("cannot write " + dir.path().string()), std::string::npos)
-        << r.output;
+    EXPECT_NE(r.output.find("cannot write " + dir.path().string()), std::string::npos) << r.output;
     EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << out;
   }
   testing::TempDir dir;
   const std::string stats = dir / "stats.json";
-  const auto r = testing::run_shutter("render " + scene + " --resolution 32x18 --frames 0-99 " +
-                                          "--spp 1 -q --stats " + stats + " -o " +
-                                          (dir / "f_%04d.png"),
-                                      "trap '' XFSZ; ulimit -f 8;");
+  const auto r =
+      testing::run_shutter("render " + scene + " --resolution 32x18 --frames 0-99 " +
+                               "--spp 1 -q --stats " + stats + " -o " + (dir / "f_%04d.png"),
+                           "trap '' XFSZ; ulimit -f 8;");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("cannot write " + stats), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(stats));
@@ -215,8 +240,9 @@ TEST(Video, EncodeWithFramesNamesAShardMissingAtEitherEnd) {
 
 TEST(Outputs, AnUnknownOutputKindListsTheKnownOnes) {
   testing::TempDir dir;
-  const auto r = testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
-                                      " -q -o " + (dir / "out.avi"));
+  const auto r =
+      testing::run_shutter("render " + testing::source_path("scenes/spinning_wheel.toml") +
+                           " -q -o " + (dir / "out.avi"));
   EXPECT_EQ(r.status, 2);
   for (const OutputKind& kind : output_kinds()) {
     EXPECT_NE(r.output.find(kind.help), std::string::npos) << kind.name << "\n" << r.output;

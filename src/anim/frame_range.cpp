@@ -20,7 +20,8 @@ std::int64_t parse_number(const std::string& text, const std::string& whole) {
 
 }  // namespace
 
-FrameRange parse_frame_range(const std::string& text, std::int64_t frame_count) {
+FrameRange parse_frame_range(const std::string& text, std::int64_t frame_count,
+                             const std::string& holder) {
   if (text.empty()) return {0, frame_count - 1};
   const auto dash = text.find('-');
   FrameRange r;
@@ -32,7 +33,7 @@ FrameRange parse_frame_range(const std::string& text, std::int64_t frame_count) 
   }
   if (r.first > r.last) throw InputError("--frames " + text + ": the range is empty");
   if (r.first < 0 || r.last >= frame_count) {
-    throw InputError("--frames " + text + ": the scene has frames 0-" +
+    throw InputError("--frames " + text + ": " + holder + " has frames 0-" +
                      std::to_string(frame_count - 1));
   }
   return r;

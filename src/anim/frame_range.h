@@ -13,7 +13,9 @@ struct FrameRange {
 };
 
 // Parses "A-B" or "A" against a sequence of frame_count frames; an empty text means all of
-// them. Throws InputError for anything malformed or outside the sequence.
-FrameRange parse_frame_range(const std::string& text, std::int64_t frame_count);
+// them. Throws InputError for anything malformed or outside the sequence, saying what holds
+// the frames (`holder`: "the scene").
+FrameRange parse_frame_range(const std::string& text, std::int64_t frame_count,
+                             const std::string& holder = "the scene");
 
 }  // namespace shutter

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -24,12 +23,11 @@ struct SequenceResult {
 
 // Renders frames in order and streams each to the sink as soon as it is done, so memory holds
 // one frame whatever the length of the sequence. The observer hears of every frame after it is
-// written (progress lines, statistics). When `stop` becomes non-zero it stops after the frame in
-// progress and leaves the sink unfinished, which for a video means removed, while every image
-// already written stays complete.
+// written (progress lines, statistics). At a stop request (core/stop_request.h) it abandons
+// the frame in progress and leaves the sink unfinished, which for a video means removed, while
+// every image already written stays complete.
 SequenceResult render_sequence(const FrameIntegrator& renderer,
                                const std::vector<std::int64_t>& frames, FrameSink& sink,
-                               const std::function<void(const FrameRecord&)>& observer,
-                               const std::atomic<int>* stop = nullptr);
+                               const std::function<void(const FrameRecord&)>& observer);
 
 }  // namespace shutter

@@ -9,9 +9,10 @@
 #include "app/number_list.h"
 #include "core/error.h"
 #include "io/frame_source.h"
+#include "io/output_check.h"
 #include "io/whole_file.h"
-#include "objects/wheel.h"
 #include "objects/scene_loader.h"
+#include "objects/wheel.h"
 
 namespace shutter {
 
@@ -57,6 +58,7 @@ void check_fps(double fps) {
 
 void run_wheel(const AnalyzeOptions& o) {
   check_fps(o.fps);
+  if (!o.csv.empty()) check_can_write("--csv", o.csv);
   auto frames = open_frames(o.input);
   auto first = frames->next();
   if (!first) throw InputError(o.input + ": no frames");
@@ -107,6 +109,7 @@ void run_wheel(const AnalyzeOptions& o) {
 }
 
 void run_fence(const AnalyzeOptions& o) {
+  if (!o.csv.empty()) check_can_write("--csv", o.csv);
   FenceWindow window;
   if (o.window.empty() || !(o.period > 0 && std::isfinite(o.period))) {
     throw InputError("analyze fence: give --window X0,Y0,X1,Y1 and --period P (pixels)");

@@ -8,6 +8,7 @@
 #include "app/bench_support.h"
 #include "app/commands.h"
 #include "app/whole_number_check.h"
+#include "io/output_check.h"
 #include "io/whole_file.h"
 #include "render/embree_device.h"
 
@@ -72,12 +73,12 @@ Matrix make_matrix(bool full) {
   // Small budgets: the refiner started from fewer initial points, to few points at most.
   for (int initial : {1, 2}) {
     for (int most = 4; full && most <= 32; most *= 2) {
-      m.methods.push_back({.label = "adaptive-progressive-sobol-from-" + std::to_string(initial),
-                           .integrator = "adaptive",
-                           .pattern = {.name = "sobol", .dims = 3},
-                           .adaptive = {.refiner = "progressive", .initial_spp = initial,
-                                        .max_spp = most},
-                           .parameter = most});
+      m.methods.push_back(
+          {.label = "adaptive-progressive-sobol-from-" + std::to_string(initial),
+           .integrator = "adaptive",
+           .pattern = {.name = "sobol", .dims = 3},
+           .adaptive = {.refiner = "progressive", .initial_spp = initial, .max_spp = most},
+           .parameter = most});
     }
   }
   for (int level = full ? 0 : 1; level <= (full ? 4 : 3); ++level) {
@@ -107,16 +108,16 @@ void run_matrix(const BenchOptions& o, int threads) {
       const double pixels =
           static_cast<double>(m.width) * m.height * static_cast<double>(frame_list.size());
       char row[512];
-      std::snprintf(
-          row, sizeof row,
-          "%s,%s,%s,%s,%s,%d,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
-          "%.6g,%.6f\n",
-          name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
-          method.integrator.c_str(), method.pattern.name.c_str(), method.pattern.padded ? 1 : 0,
-          method.parameter, r.samples / pixels, angle, m.width, m.height, frame_list.size(),
-          threads, r.wall_seconds, r.cpu_seconds, static_cast<unsigned long long>(r.samples),
-          r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr, r.flicker,
-          r.warmup_seconds);
+      std::snprintf(row, sizeof row,
+                    "%s,%s,%s,%s,%s,%d,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
+                    "%.6g,%.6f\n",
+                    name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
+                    method.integrator.c_str(), method.pattern.name.c_str(),
+                    method.pattern.padded ? 1 : 0, method.parameter, r.samples / pixels, angle,
+                    m.width, m.height, frame_list.size(), threads, r.wall_seconds, r.cpu_seconds,
+                    static_cast<unsigned long long>(r.samples),
+                    r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr,
+                    r.flicker, r.warmup_seconds);
       csv << row;
       if (!o.quiet) {
         std::fprintf(stderr, "%-13s %4g° %-27s %5d  %8.4f s  rmse %.5f\n", name.c_str(), angle,
@@ -128,6 +129,7 @@ void run_matrix(const BenchOptions& o, int threads) {
 }
 
 void run_bench(const BenchOptions& o) {
+  check_can_write("-o", o.output);
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));

@@ -20,7 +20,9 @@ struct CompareOptions {
 
 // JSON has no infinity or NaN: identical frames report a PSNR of null, and frames with a
 // non-finite pixel (counted beside) an RMSE of null.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json error_json(const FrameError& e) {
   return {{"rmse", number(e.rmse)},
@@ -30,10 +32,12 @@ nlohmann::json error_json(const FrameError& e) {
           {"nonfinite_b", e.nonfinite_b}};
 }
 
-void print_row(const std::string& frame, const FrameError& e) {
-  std::printf("%6s %12.6g %9.3f %12.6g %11llu %11llu", frame.c_str(), e.rmse, e.psnr, e.relmse,
-              static_cast<unsigned long long>(e.nonfinite_a),
-              static_cast<unsigned long long>(e.nonfinite_b));
+std::string table_row(const std::string& frame, const FrameError& e) {
+  char row[128];
+  std::snprintf(row, sizeof row, "%6s %12.6g %9.3f %12.6g %11llu %11llu", frame.c_str(), e.rmse,
+                e.psnr, e.relmse, static_cast<unsigned long long>(e.nonfinite_a),
+                static_cast<unsigned long long>(e.nonfinite_b));
+  return row;
 }
 
 // A NaN or infinite pixel has no error to measure, so it fails the comparison whatever the
@@ -51,11 +55,10 @@ void run_compare(const CompareOptions& o) {
   auto a = open_frames(o.a);
   auto b = open_frames(o.b);
   SequenceError sequence;
+  // Printed once every frame has compared, so that an input that fails part-way leaves the
+  // error alone rather than half a table.
   nlohmann::json frames = nlohmann::json::array();
-  if (!o.json) {
-    std::printf("%6s %12s %9s %12s %11s %11s\n", "frame", "rmse", "psnr", "relmse",
-                "nonfinite_a", "nonfinite_b");
-  }
+  std::string table;
   std::optional<std::size_t> first_bad;
   for (std::size_t frame = 0;; ++frame) {
     auto fa = a->next();
@@ -77,8 +80,7 @@ void run_compare(const CompareOptions& o) {
       row["frame"] = frame;
       frames.push_back(row);
     } else {
-      print_row(std::to_string(frame), e);
-      std::printf("\n");
+      table += table_row(std::to_string(frame), e) + "\n";
     }
   }
   if (sequence.frames() == 0) throw InputError("compare: no frames");
@@ -88,8 +90,9 @@ void run_compare(const CompareOptions& o) {
     out["overall"]["flicker"] = number(sequence.flicker());
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    print_row("all", all);
-    std::printf("   flicker %.6g\n", sequence.flicker());
+    std::printf("%6s %12s %9s %12s %11s %11s\n%s%s   flicker %.6g\n", "frame", "rmse", "psnr",
+                "relmse", "nonfinite_a", "nonfinite_b", table.c_str(),
+                table_row("all", all).c_str(), sequence.flicker());
   }
   check_finite(o, all, first_bad);
   if (o.max_rmse >= 0 && all.rmse > o.max_rmse) {

@@ -1,3 +1,4 @@
+#include <bit>
 #include <cstdio>
 #include <sstream>
 
@@ -5,6 +6,7 @@
 #include "app/commands.h"
 #include "app/pattern_options.h"
 #include "core/error.h"
+#include "io/output_check.h"
 #include "io/whole_file.h"
 
 namespace shutter {
@@ -21,6 +23,7 @@ struct ConvergenceOptions {
 
 // One row per pattern variant and integrand: the fitted slope and the MSE at each n.
 void run_convergence(const ConvergenceOptions& o) {
+  if (!o.csv.empty()) check_can_write("--csv", o.csv);
   // A slope is fitted to the n from --n-min doubling up to --n-max: it needs two of them.
   if (o.n_max < 2 * o.n_min) {
     throw InputError("convergence: --n-max (" + std::to_string(o.n_max) +
@@ -40,6 +43,8 @@ void run_convergence(const ConvergenceOptions& o) {
       specs.push_back(s);
     }
   } else {
+    // A pattern asked for by name must reach --n-max.
+    check_point_count(*make_pattern(o.pattern), o.n_max, "--n-max");
     specs.push_back(o.pattern);
   }
   std::ostringstream csv;
@@ -49,14 +54,26 @@ void run_convergence(const ConvergenceOptions& o) {
   std::printf("%-28s %-8s %s\n", "pattern", "edge", "slope");
   for (const PatternSpec& spec : specs) {
     const auto pattern = make_pattern(spec);
+    // --all stops each pattern at the most points it designs in reasonable time (its cells
+    // beyond stay empty).
+    std::size_t n_max = o.n_max;
+    while (n_max > pattern->traits().max_points) n_max /= 2;
+    if (n_max < 2 * o.n_min) {
+      std::fprintf(stderr, "shutter: %s: skipped, it designs at most %zu points\n",
+                   pattern->name().c_str(), pattern->traits().max_points);
+      continue;
+    }
     const bool three = pattern->dimensions() == 3;
     const TestIntegrand f = three ? TestIntegrand::MovingDisk : TestIntegrand::StaticDisk;
-    const auto curve = convergence_curve(*pattern, f, o.n_min, o.n_max, o.trials);
+    const auto curve = convergence_curve(*pattern, f, o.n_min, n_max, o.trials);
     const std::string label = pattern->name() + " " + (three ? "3D" : "2D");
     std::printf("%-28s %-8s %.3f\n", label.c_str(), three ? "moving" : "static", curve.slope);
     csv << spec.name << "," << pattern->dimensions() << "," << (spec.padded ? 1 : 0) << ","
         << (three ? "moving_disk" : "static_disk") << "," << curve.slope;
-    for (const auto& p : curve.points) csv << "," << p.mse;
+    for (std::size_t n = o.n_min; n <= o.n_max; n *= 2) {
+      csv << ",";
+      if (n <= n_max) csv << curve.points[std::bit_width(n / o.n_min) - 1].mse;
+    }
     csv << "\n";
   }
   if (!o.csv.empty()) write_whole_file(o.csv, csv.str());

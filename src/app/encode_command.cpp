@@ -2,10 +2,12 @@
 
 #include "anim/frame_range.h"
 #include "app/commands.h"
+#include "app/stop_signals.h"
 #include "app/video_options.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/make_sink.h"
+#include "io/output_check.h"
 
 namespace shutter {
 
@@ -20,11 +22,13 @@ struct EncodeOptions {
 };
 
 void run_encode(const EncodeOptions& o) {
+  catch_stop_signals();
+  check_can_write("-o", o.output);
   std::optional<ExpectedFrames> expected;
   if (!o.frames.empty()) {
     // The frame range syntax of render; no scene bounds it here.
     const FrameRange range =
-        parse_frame_range(o.frames, std::numeric_limits<std::int32_t>::max());
+        parse_frame_range(o.frames, std::numeric_limits<std::int32_t>::max(), "a frame pattern");
     expected = ExpectedFrames{range.first, range.last};
   }
   auto source = open_frames(o.input, expected);
@@ -38,8 +42,10 @@ void run_encode(const EncodeOptions& o) {
                                    .preset = o.video.preset});
   std::int64_t frame = 0;
   for (std::optional<Image> image = std::move(first); image; image = source->next()) {
+    stop_if_requested(o.output);
     sink->write(frame++, *image);
   }
+  stop_if_requested(o.output);
   sink->finish();
 }
 
@@ -47,7 +53,8 @@ void run_encode(const EncodeOptions& o) {
 
 void add_encode_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<EncodeOptions>();
-  CLI::App* cmd = app.add_subcommand("encode", "Assemble an image sequence (or video) into a video");
+  CLI::App* cmd =
+      app.add_subcommand("encode", "Assemble an image sequence (or video) into a video");
   cmd->add_option("input", o->input, "Input: frames_%04d.png / .exr, or a video")->required();
   cmd->add_option("-o,--output", o->output, "Output video (.mp4 or .mkv) or image sequence")
       ->required();

@@ -7,13 +7,15 @@
 #include "analysis/temporal_alias.h"
 #include "analysis/wheel_analyser.h"
 #include "app/commands.h"
+#include "app/stop_signals.h"
 #include "app/video_options.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/make_sink.h"
+#include "io/output_check.h"
 #include "io/text_overlay.h"
-#include "objects/wheel.h"
 #include "objects/scene_loader.h"
+#include "objects/wheel.h"
 
 namespace shutter {
 
@@ -43,7 +45,8 @@ Image grid(const std::vector<Image>& panels, int columns) {
   const int width = columns * cell_w, height = rows * cell_h;
   Image out(width + width % 2, height + height % 2);  // even, for H.264
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    const int x0 = static_cast<int>(i) % columns * cell_w, y0 = static_cast<int>(i) / columns * cell_h;
+    const int x0 = static_cast<int>(i) % columns * cell_w,
+              y0 = static_cast<int>(i) / columns * cell_h;
     for (int y = 0; y < panels[i].height(); ++y) {
       std::copy(&panels[i].at(0, y), &panels[i].at(0, y) + panels[i].width(), &out.at(x0, y0 + y));
     }
@@ -83,17 +86,22 @@ class Readout {
 };
 
 void run_montage(const MontageOptions& o) {
+  catch_stop_signals();
+  check_can_write("-o", o.output);
   if (!o.labels.empty() && o.labels.size() != o.inputs.size()) {
     throw InputError("montage: give one --label per input, or none");
   }
   std::vector<std::unique_ptr<FrameSource>> sources;
   for (const auto& input : o.inputs) sources.push_back(open_frames(input));
   const double fps = o.fps > 0 ? o.fps : (sources[0]->fps() > 0 ? sources[0]->fps() : 24.0);
-  const int columns = o.columns > 0 ? o.columns : static_cast<int>(sources.size());
+  // More columns than panels would only add empty ones: at most one row.
+  const int panel_count = static_cast<int>(sources.size());
+  const int columns = o.columns > 0 ? std::min(o.columns, panel_count) : panel_count;
   std::optional<Readout> readout;
   if (!o.readout_scene.empty()) readout.emplace(o.readout_scene, sources.size());
   std::unique_ptr<FrameSink> sink;
   for (std::int64_t frame = 0;; ++frame) {
+    stop_if_requested(o.output);
     std::vector<Image> panels;
     for (auto& source : sources) {
       if (auto image = source->next()) panels.push_back(std::move(*image));
@@ -130,15 +138,17 @@ void run_montage(const MontageOptions& o) {
 
 void add_montage_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<MontageOptions>();
-  CLI::App* cmd = app.add_subcommand("montage", "Put videos or sequences side by side in one video");
+  CLI::App* cmd =
+      app.add_subcommand("montage", "Put videos or sequences side by side in one video");
   cmd->add_option("inputs", o->inputs, "Inputs, in reading order (videos or frame_%04d patterns)")
       ->required();
   cmd->add_option("-o,--output", o->output, "Output video or image sequence")->required();
   cmd->add_option("--label", o->labels, "A caption for each input, in order (repeat it)");
   cmd->add_option("--columns", o->columns, "Panels per row (default: all in one row)")
       ->check(CLI::Range(1, 64));
-  cmd->add_option("--readout", o->readout_scene,
-                  "A wheel scene: write its true speed and the speed each panel appears to turn at");
+  cmd->add_option(
+      "--readout", o->readout_scene,
+      "A wheel scene: write its true speed and the speed each panel appears to turn at");
   cmd->add_option("--fps", o->fps, "Frames per second (default: the first input's)")
       ->check(CLI::Range(0.001, 1000.0));
   add_video_options(*cmd, o->video);

@@ -9,22 +9,24 @@
 #include "anim/sequence_renderer.h"
 #include "app/adaptive_options.h"
 #include "app/commands.h"
-#include "app/whole_number_check.h"
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
 #include "app/stop_signals.h"
 #include "app/video_options.h"
+#include "app/whole_number_check.h"
 #include "core/error.h"
+#include "core/stop_request.h"
 #include "io/background_sink.h"
 #include "io/frame_pattern.h"
-#include "io/make_sink.h"
-#include "io/whole_file.h"
-#include "render/embree_device.h"
 #include "io/image_file.h"
+#include "io/make_sink.h"
+#include "io/output_check.h"
+#include "io/whole_file.h"
+#include "objects/scene_loader.h"
+#include "render/embree_device.h"
 #include "render/integrator_registry.h"
 #include "render/scene_geometry.h"
 #include "sampling/pattern_factory.h"
-#include "objects/scene_loader.h"
 
 namespace shutter {
 
@@ -80,7 +82,8 @@ nlohmann::json frame_json(const FrameRecord& r) {
           {"build_seconds", r.render.build_seconds},
           {"tile_thread_seconds", r.render.tile_seconds},
           {"pattern_thread_seconds", r.render.pattern_seconds},
-          {"pattern_share", r.render.tile_seconds > 0 ? r.render.pattern_seconds / r.render.tile_seconds : 0},
+          {"pattern_share",
+           r.render.tile_seconds > 0 ? r.render.pattern_seconds / r.render.tile_seconds : 0},
           {"short_pixels", r.render.short_pixels},
           {"possible_samples", r.render.possible_samples},
           {"samples_per_second", r.render.seconds > 0 ? r.render.samples / r.render.seconds : 0}};
@@ -178,9 +181,8 @@ void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threa
       {"resolution", {s.width, s.height}},
       {"integrator", o.integrator},
       {"spp", s.samples_per_pixel},
-      {"pattern", integrators().at(o.integrator).uses_pattern
-                      ? nlohmann::json(setup.pattern.name())
-                      : nlohmann::json()},
+      {"pattern", integrators().at(o.integrator).uses_pattern ? nlohmann::json(setup.pattern.name())
+                                                              : nlohmann::json()},
       {"shutter_open", s.shutter.open()},
       {"shutter_close", s.shutter.close()},
       {"shutter_shape", o.shutter_shape},
@@ -194,18 +196,23 @@ void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threa
 }
 
 [[noreturn]] void report_stop(const RenderOptions& o, const SequenceResult& result) {
-  const int signal = stop_signal().load();
+  const int signal = stop_requested();
   const bool sequence = FramePattern::parse(o.output).has_value();
-  throw Stopped(signal, "stopped by signal " + std::to_string(signal) + " after " +
-                            std::to_string(result.frames_written) + " frames; " +
-                            (sequence ? "the finished frames are complete, --resume renders the rest"
-                                      : o.output + " was not written"));
+  throw Stopped(signal,
+                "stopped by signal " + std::to_string(signal) + " after " +
+                    std::to_string(result.frames_written) + " frames; " +
+                    (sequence ? "the finished frames are complete, --resume renders the rest"
+                              : o.output + " was not written"));
 }
 
-// Outputs that name the same file would overwrite each other, whichever finished last.
-void check_distinct_outputs(const RenderOptions& o) {
+// Each output must be writable, and outputs that name the same file would overwrite each
+// other, whichever finished last.
+void check_outputs(const RenderOptions& o) {
   const std::pair<const char*, std::string> outputs[] = {
       {"-o", o.output}, {"--refinement-map", o.adaptive.refinement_map}, {"--stats", o.stats}};
+  for (const auto& [option, path] : outputs) {
+    if (!path.empty()) check_can_write(option, path);
+  }
   for (std::size_t i = 0; i < std::size(outputs); ++i) {
     for (std::size_t j = i + 1; j < std::size(outputs); ++j) {
       const auto& [a, path_a] = outputs[i];
@@ -223,7 +230,7 @@ void run_render(const RenderOptions& o) {
   // First of all, so that a signal at any moment after this finds the handler: a SIGTERM
   // between opening the output and rendering once killed the process and left the partial file.
   catch_stop_signals();
-  check_distinct_outputs(o);
+  check_outputs(o);
   const Scene scene = load_scene(o.scene);
   const RenderSettings settings = render_settings(o, scene);
   const std::vector<std::int64_t> frames =
@@ -237,6 +244,7 @@ void run_render(const RenderOptions& o) {
                                   static_cast<std::size_t>(threads));
   EmbreeDevice device(o.embree_isa);
   const SceneGeometry geometry(device, scene);
+  if (integrators().at(o.integrator).traces_rays) geometry.check_motion(settings.shutter, frames);
   const IntegratorSetup setup{.geometry = geometry,
                               .pattern = *pattern,
                               .filter = *filter,
@@ -253,17 +261,16 @@ void run_render(const RenderOptions& o) {
   const auto map_pattern = FramePattern::parse(o.adaptive.refinement_map);
   ProgressLine progress(o.quiet, static_cast<std::int64_t>(frames.size()));
   RunStats run;
-  const SequenceResult result = render_sequence(
-      *renderer, frames, *sink,
-      [&](const FrameRecord& r) {
+  const SequenceResult result =
+      render_sequence(*renderer, frames, *sink, [&](const FrameRecord& r) {
         progress.update(r);
         if (!o.adaptive.refinement_map.empty()) {
           write_image(map_pattern ? map_pattern->path(r.frame) : o.adaptive.refinement_map,
                       r.render.refinement_map);
         }
-        run.add(r);
-      },
-      &stop_signal());
+        // Kept only when asked for, so that a long render's memory does not grow with it.
+        if (!o.stats.empty()) run.add(r);
+      });
   if (result.stopped) report_stop(o, result);
   if (!o.stats.empty()) write_stats(o, setup, threads, run);
 }

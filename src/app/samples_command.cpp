@@ -6,15 +6,16 @@
 
 #include "analysis/power_spectrum.h"
 #include "app/commands.h"
-#include "app/whole_number_check.h"
 #include "app/number_list.h"
 #include "app/pattern_options.h"
+#include "app/whole_number_check.h"
 #include "core/error.h"
 #include "core/file_extension.h"
 #include "core/hash.h"
 #include "io/image_file.h"
-#include "io/whole_file.h"
+#include "io/output_check.h"
 #include "io/text_overlay.h"
+#include "io/whole_file.h"
 
 namespace shutter {
 
@@ -33,6 +34,10 @@ constexpr int spectrum_radius = 63;
 constexpr int panel = (2 * spectrum_radius + 1) * 4;  // four pixels per frequency
 constexpr int margin = 24;
 constexpr int spectrum_sets = 32;
+// The spectrum costs sets·n·(2r+1)² products. Beyond this n a pattern's characteristic ring
+// (near frequency sqrt(n)) lies outside the picture, which then shows only the dark centre
+// that any smaller n shows too, so the spectrum is of this many points.
+constexpr std::size_t spectrum_max_points = 4096;
 
 void dot(Image& image, double cx, double cy) {
   for (int y = static_cast<int>(cy) - 2; y <= static_cast<int>(cy) + 2; ++y) {
@@ -79,11 +84,13 @@ void draw_spectrum(Image& image, int x0, int y0, const PowerSpectrum& s) {
 }
 
 void run_samples(const SamplesOptions& o) {
+  check_can_write("-o", o.output);
   int px = 0, py = 0;
   parse_numbers("--pixel", o.pixel, &px, &py);
   PatternSpec spec = o.pattern;
   spec.randomized = !o.raw;
   const auto pattern = make_pattern(spec);
+  check_point_count(*pattern, o.n, "--n");
   std::vector<SamplePoint> points(o.n);
   const std::size_t placed = pattern->generate(pixel_key(o.seed, 0, px, py), points);
   points.resize(placed);
@@ -120,11 +127,13 @@ void run_samples(const SamplesOptions& o) {
     draw_text(image, 2 * margin + panel, 4, "x-t", 16, {0, 0, 0});
   }
   const int sx = margin + (panels - 1) * (panel + margin);
+  const std::size_t spectrum_n = std::min(o.n, spectrum_max_points);
   draw_spectrum(image, sx, top,
-                power_spectrum(*pattern, o.n, spectrum_radius, spectrum_sets, o.seed));
+                power_spectrum(*pattern, spectrum_n, spectrum_radius, spectrum_sets, o.seed));
   draw_text(image, sx, 4,
-            "power spectrum of x-y, mean of " + std::to_string(spectrum_sets) + " pixels", 16,
-            {0, 0, 0});
+            "power spectrum of x-y, mean of " + std::to_string(spectrum_sets) + " pixels" +
+                (spectrum_n < o.n ? " of n = " + std::to_string(spectrum_n) : ""),
+            16, {0, 0, 0});
   write_image(o.output, image);
 }
 

@@ -2,23 +2,32 @@
 
 #include <csignal>
 
+#include "core/error.h"
+#include "core/stop_request.h"
+#include "io/pending_file.h"
+
 namespace shutter {
 
 namespace {
 
-std::atomic<int> requested{0};
-static_assert(std::atomic<int>::is_always_lock_free, "set from a signal handler");
-
-// The first signal asks for a clean stop; the default action is restored so that a second
-// one kills at once, for a user who will not wait for the frame in progress.
 extern "C" void on_stop_signal(int signal) {
-  requested.store(signal);
+  if (!stop_requested()) {
+    request_stop(signal);
+    return;
+  }
+  remove_pending_files_now();
   std::signal(signal, SIG_DFL);
+  std::raise(signal);
 }
 
 }  // namespace
 
-const std::atomic<int>& stop_signal() { return requested; }
+void stop_if_requested(const std::string& output) {
+  if (const int signal = stop_requested()) {
+    throw Stopped(
+        signal, "stopped by signal " + std::to_string(signal) + "; " + output + " was not written");
+  }
+}
 
 void catch_stop_signals() {
   struct sigaction action {};

@@ -9,27 +9,38 @@
 
 namespace shutter {
 
-std::optional<FramePattern> FramePattern::parse(const std::string& path) {
-  const auto percent = path.find('%');
-  if (percent == std::string::npos) return std::nullopt;
-  std::size_t i = percent + 1;
-  int width = 0;
-  while (i < path.size() && std::isdigit(static_cast<unsigned char>(path[i]))) {
-    width = width * 10 + (path[i] - '0');
-    if (width > 32) throw InputError(path + ": frame number width over 32 digits");
-    ++i;
+namespace {
+
+// Where a frame number %d or %0Nd starts at or after `from`, and the index just past its 'd';
+// npos when there is none. Any other '%' is part of the name ("100%.mp4").
+std::pair<std::size_t, std::size_t> find_frame_number(const std::string& path, std::size_t from) {
+  for (auto percent = path.find('%', from); percent != std::string::npos;
+       percent = path.find('%', percent + 1)) {
+    std::size_t i = percent + 1;
+    while (i < path.size() && std::isdigit(static_cast<unsigned char>(path[i]))) ++i;
+    if (i < path.size() && path[i] == 'd') return {percent, i + 1};
   }
-  if (i >= path.size() || path[i] != 'd') {
-    throw InputError(path + ": a frame pattern takes %d or %0Nd (such as frame_%04d.exr)");
+  return {std::string::npos, std::string::npos};
+}
+
+}  // namespace
+
+std::optional<FramePattern> FramePattern::parse(const std::string& path) {
+  const auto [percent, end] = find_frame_number(path, 0);
+  if (percent == std::string::npos) return std::nullopt;
+  const std::string digits = path.substr(percent + 1, end - percent - 2);
+  if (digits.size() > 2 || (!digits.empty() && std::stoi(digits) > 32)) {
+    throw InputError(path + ": frame number width over 32 digits");
   }
   FramePattern p;
   p.text_ = path;
-  p.width_ = width;
+  p.width_ = digits.empty() ? 0 : std::stoi(digits);
   const std::filesystem::path full(path.substr(0, percent));
   p.directory_ = full.has_parent_path() ? full.parent_path().string() : ".";
   p.prefix_ = path.substr(0, percent);
-  p.suffix_ = path.substr(i + 1);
-  if (p.suffix_.find('%') != std::string::npos || p.suffix_.find('/') != std::string::npos) {
+  p.suffix_ = path.substr(end);
+  if (find_frame_number(path, end).first != std::string::npos ||
+      p.suffix_.find('/') != std::string::npos) {
     throw InputError(path + ": the frame number must be in the file name, once");
   }
   return p;

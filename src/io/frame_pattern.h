@@ -8,7 +8,8 @@
 namespace shutter {
 
 // A printf-style image-sequence path such as "out/frame_%04d.exr": one %d, optionally with a
-// zero-padded width, standing for the frame number.
+// zero-padded width, standing for the frame number. Any other '%' is part of the name
+// ("100%.mp4" is one file), so only a name holding %d or %0Nd is a pattern.
 class FramePattern {
  public:
   // nullopt when the path holds no frame number (so it names a single file or a video).

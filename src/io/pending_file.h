@@ -22,7 +22,12 @@ class PendingFile {
  private:
   std::string final_;
   std::string temp_;
+  int slot_;  // in the table remove_pending_files_now() reads, or -1
   bool committed_ = false;
 };
+
+// Removes every pending file's temporary now, with nothing but unlink(): for a signal handler
+// about to kill the process, which no destructor will then clean up after.
+void remove_pending_files_now();
 
 }  // namespace shutter

@@ -9,6 +9,7 @@ extern "C" {
 #include "core/error.h"
 #include "io/image_file.h"
 #include "io/libav_error.h"
+#include "io/libav_file_url.h"
 
 namespace shutter {
 
@@ -44,11 +45,10 @@ struct VideoReader::State {
       }
       return out;
     }
-    scaler = sws_getCachedContext(scaler, frame->width, frame->height,
-                                  static_cast<AVPixelFormat>(frame->format), out.width,
-                                  out.height, AV_PIX_FMT_RGB24,
-                                  SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr,
-                                  nullptr, nullptr);
+    scaler = sws_getCachedContext(
+        scaler, frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), out.width,
+        out.height, AV_PIX_FMT_RGB24, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr,
+        nullptr, nullptr);
     if (!scaler) throw std::runtime_error(path + ": cannot convert its pixel format");
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     const int full = frame->color_range == AVCOL_RANGE_JPEG ? 1 : 0;
@@ -64,7 +64,7 @@ VideoReader::VideoReader(const std::string& path) : state_(std::make_unique<Stat
   State& s = *state_;
   quiet_libav_logs();
   s.path = path;
-  const int opened = avformat_open_input(&s.format, path.c_str(), nullptr, nullptr);
+  const int opened = avformat_open_input(&s.format, libav_file_url(path).c_str(), nullptr, nullptr);
   if (opened < 0) throw InputError("cannot read video " + path + ": " + libav_error_text(opened));
   check_libav(avformat_find_stream_info(s.format, nullptr), "reading " + path);
   const AVCodec* codec = nullptr;
@@ -86,8 +86,12 @@ VideoReader::VideoReader(const std::string& path) : state_(std::make_unique<Stat
 
 VideoReader::~VideoReader() = default;
 
-int VideoReader::width() const { return state_->decoder->width; }
-int VideoReader::height() const { return state_->decoder->height; }
+int VideoReader::width() const {
+  return state_->decoder->width;
+}
+int VideoReader::height() const {
+  return state_->decoder->height;
+}
 double VideoReader::fps() const {
   // Matroska stores no average rate for short or fast streams (a 1000 fps FFV1 file reads back
   // as 0/0); the stream's base rate is then the rate it was written at.
@@ -95,7 +99,9 @@ double VideoReader::fps() const {
   const double average = av_q2d(stream->avg_frame_rate);
   return average > 0 ? average : av_q2d(stream->r_frame_rate);
 }
-std::string VideoReader::codec_name() const { return state_->decoder->codec->name; }
+std::string VideoReader::codec_name() const {
+  return state_->decoder->codec->name;
+}
 
 std::optional<DecodedFrame> VideoReader::next() {
   State& s = *state_;
@@ -103,7 +109,8 @@ std::optional<DecodedFrame> VideoReader::next() {
     const int r = avcodec_receive_frame(s.decoder, s.frame);
     if (r == 0) {
       const AVRational base = s.format->streams[s.stream]->time_base;
-      DecodedFrame out{s.convert(), static_cast<double>(s.frame->best_effort_timestamp) * av_q2d(base)};
+      DecodedFrame out{s.convert(),
+                       static_cast<double>(s.frame->best_effort_timestamp) * av_q2d(base)};
       av_frame_unref(s.frame);
       return out;
     }

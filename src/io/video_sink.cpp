@@ -10,6 +10,7 @@ extern "C" {
 #include "core/error.h"
 #include "core/srgb.h"
 #include "io/libav_error.h"
+#include "io/libav_file_url.h"
 #include "io/pending_file.h"
 
 namespace shutter {
@@ -68,9 +69,9 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
   }
   const AVOutputFormat* container = av_guess_format(nullptr, path.c_str(), nullptr);
   if (!container) throw InputError(path + ": no video container for this file name");
-  check_libav(avformat_alloc_output_context2(&s.format, container, nullptr,
-                                             s.file.temp_path().c_str()),
-              "creating " + path);
+  check_libav(
+      avformat_alloc_output_context2(&s.format, container, nullptr, s.file.temp_path().c_str()),
+      "creating " + path);
 
   const AVCodec* encoder = codec == VideoCodec::H264 ? avcodec_find_encoder_by_name("libx264")
                                                      : avcodec_find_encoder(AV_CODEC_ID_FFV1);
@@ -112,7 +113,8 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
   s.stream->time_base = s.encoder->time_base;
   s.stream->avg_frame_rate = rate;
 
-  const int opened = avio_open(&s.format->pb, s.file.temp_path().c_str(), AVIO_FLAG_WRITE);
+  const int opened =
+      avio_open(&s.format->pb, libav_file_url(s.file.temp_path()).c_str(), AVIO_FLAG_WRITE);
   if (opened < 0) throw InputError("cannot write " + path + ": " + libav_error_text(opened));
   check_libav_write(avformat_write_header(s.format, nullptr), path);
 
@@ -125,8 +127,8 @@ VideoSink::VideoSink(const std::string& path, VideoCodec codec, const VideoSetti
   if (codec == VideoCodec::H264) {
     s.scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB24, settings.width,
                               settings.height, AV_PIX_FMT_YUV420P,
-                              SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, nullptr,
-                              nullptr, nullptr);
+                              SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, nullptr, nullptr,
+                              nullptr);
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     sws_setColorspaceDetails(s.scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
   }

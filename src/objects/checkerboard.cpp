@@ -18,8 +18,12 @@ constexpr double unbounded_extent = 1e5;
 // Which colour a hit sees: the parity of its check.
 class CheckerHits final : public PartHits {
  public:
-  explicit CheckerHits(const Checkerboard& board)
-      : colors_(board.colors), check_size_(board.check_size), elevation_(board.elevation) {}
+  // `origin`: where Embree's rays start from, in world space (SceneGeometry::origin).
+  CheckerHits(const Checkerboard& board, const Vec3& origin)
+      : colors_(board.colors),
+        check_size_(board.check_size),
+        elevation_(board.elevation),
+        origin_(origin) {}
 
   Color color(const RTCRayHit16& rays, int lane) const override {
     return colors_[signature(rays, lane)];
@@ -28,10 +32,10 @@ class CheckerHits final : public PartHits {
   std::uint32_t signature(const RTCRayHit16& rays, int lane) const override {
     // Recompute the hit on the exact plane in double precision: the huge quad's float hit
     // distance is too coarse for checks near the camera.
-    const double oy = rays.ray.org_y[lane], dy = rays.ray.dir_y[lane];
+    const double oy = origin_.y + rays.ray.org_y[lane], dy = rays.ray.dir_y[lane];
     const double t = (elevation_ - oy) / dy;
-    const double x = rays.ray.org_x[lane] + t * rays.ray.dir_x[lane];
-    const double z = rays.ray.org_z[lane] + t * rays.ray.dir_z[lane];
+    const double x = origin_.x + rays.ray.org_x[lane] + t * rays.ray.dir_x[lane];
+    const double z = origin_.z + rays.ray.org_z[lane] + t * rays.ray.dir_z[lane];
     const auto cx = static_cast<long long>(std::floor(x / check_size_));
     const auto cz = static_cast<long long>(std::floor(z / check_size_));
     return static_cast<std::uint32_t>((cx + cz) & 1);
@@ -40,6 +44,7 @@ class CheckerHits final : public PartHits {
  private:
   std::array<Color, 2> colors_;
   double check_size_, elevation_;
+  Vec3 origin_;
 };
 
 }  // namespace
@@ -62,8 +67,9 @@ std::unique_ptr<ObjectGeometry> Checkerboard::build(GeometryBuilder& builder,
   Mesh mesh;
   mesh.quad({Vec3{-e, y, -e}, Vec3{-e, y, e}, Vec3{e, y, e}, Vec3{e, y, -e}});
   builder.add_static(
-      mesh, builder.add_part(
-                {.name = label, .hits = std::make_shared<CheckerHits>(*this), .varies = true}));
+      mesh, builder.add_part({.name = label,
+                              .hits = std::make_shared<CheckerHits>(*this, builder.origin()),
+                              .varies = true}));
   return nullptr;
 }
 

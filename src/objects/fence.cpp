@@ -29,7 +29,7 @@ class FenceGeometry final : public ObjectGeometry {
     rtcSetGeometryTimeStepCount(inst, static_cast<unsigned>(steps));
     for (int s = 0; s < steps; ++s) {
       const double t = s == 0 ? open : close;
-      const Vec3 origin = f.origin + f.direction * (f.velocity * t);
+      const Vec3 origin = f.origin + f.direction * (f.velocity * t) - frame.geometry().origin();
       const float m[12] = {static_cast<float>(f.direction.x),
                            static_cast<float>(f.direction.y),
                            static_cast<float>(f.direction.z),

@@ -6,8 +6,8 @@
 
 #include "core/error.h"
 #include "objects/object_kinds.h"
-#include "scene/scene_characters.h"
 #include "scene/scene_limits.h"
+#include "scene/scene_text_guard.h"
 #include "scene/toml_reader.h"
 
 namespace shutter {
@@ -62,7 +62,7 @@ AnimationDesc read_animation(TomlReader& t) {
 }  // namespace
 
 Scene parse_scene(std::string_view text, const std::string& source_name) {
-  check_scene_characters(text, source_name);
+  check_scene_text(text, source_name);
   toml::table root;
   try {
     root = toml::parse(text, source_name);
@@ -79,16 +79,18 @@ Scene parse_scene(std::string_view text, const std::string& source_name) {
   if (auto animation = top.table("animation")) scene.animation = read_animation(*animation);
   scene.background = top.color("background", scene.background);
   for (const ObjectKind& kind : object_kinds()) {
-    for (auto& t : top.tables(kind.name)) scene.objects.push_back(kind.read(t));
+    for (auto& t : top.tables(kind.name)) {
+      if (scene.objects.size() == max_objects) {
+        t.fail("", "one object too many: a scene holds at most " + std::to_string(max_objects));
+      }
+      scene.objects.push_back(kind.read(t));
+    }
   }
   top.finish();
   if (scene.objects.empty()) {
-    top.fail("", "the scene has no objects ([[wheel]], [[fence]] or [[checkerboard]]): "
-                 "nothing to render");
-  }
-  if (scene.objects.size() > max_objects) {
-    top.fail("", "the scene has " + std::to_string(scene.objects.size()) + " objects; at most " +
-                     std::to_string(max_objects) + " are allowed");
+    top.fail("",
+             "the scene has no objects ([[wheel]], [[fence]] or [[checkerboard]]): "
+             "nothing to render");
   }
   return scene;
 }

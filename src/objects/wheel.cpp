@@ -27,40 +27,47 @@ constexpr int circle_segments = 1024;
 constexpr double max_angle_error = 1e-5;
 constexpr double max_step_angle = 0.5 * std::numbers::pi;
 
-RTCQuaternionDecomposition rotation_about_z(double angle, double cx, double cy) {
+// A turn by `angle` about the z axis, then a move to `centre`.
+RTCQuaternionDecomposition rotation_about_z(double angle, const Vec3& centre) {
   RTCQuaternionDecomposition q;
   rtcInitQuaternionDecomposition(&q);
   rtcQuaternionDecompositionSetQuaternion(&q, static_cast<float>(std::cos(0.5 * angle)), 0.0f, 0.0f,
                                           static_cast<float>(std::sin(0.5 * angle)));
-  rtcQuaternionDecompositionSetTranslation(&q, static_cast<float>(cx), static_cast<float>(cy),
-                                           0.0f);
+  rtcQuaternionDecompositionSetTranslation(
+      &q, static_cast<float>(centre.x), static_cast<float>(centre.y), static_cast<float>(centre.z));
   return q;
 }
 
 // The spokes' object-space scene, turned and placed by each frame's instance.
 class WheelGeometry final : public ObjectGeometry {
  public:
-  WheelGeometry(const Wheel& wheel, std::string label, RTCScene spokes, std::size_t part)
-      : wheel_(wheel), label_(std::move(label)), spokes_(spokes), part_(part) {}
+  WheelGeometry(const Wheel& wheel, double duration, std::string label, RTCScene spokes,
+                std::size_t part)
+      : wheel_(wheel),
+        duration_(duration),
+        label_(std::move(label)),
+        spokes_(spokes),
+        part_(part) {}
+
+  std::string motion_unsupported(double open, double close) const override {
+    const int steps = wheel_.motion_steps(open, close, duration_);
+    if (steps <= RTC_MAX_TIME_STEP_COUNT) return "";
+    return label_ + " turns too fast for this shutter: it needs " + std::to_string(steps) +
+           " motion steps per frame and Embree allows " + std::to_string(RTC_MAX_TIME_STEP_COUNT) +
+           "; shorten the shutter or slow the wheel";
+  }
 
   void add_motion(FrameScene& frame, double open, double close) const override {
     const SceneGeometry& geometry = frame.geometry();
-    const double duration = geometry.scene().duration();
-    const int steps = wheel_.motion_steps(open, close, duration);
-    if (steps > RTC_MAX_TIME_STEP_COUNT) {
-      throw InputError(
-          geometry.scene().source + ": " + label_ + " turns too fast for this shutter: it needs " +
-          std::to_string(steps) + " motion steps per frame and Embree allows " +
-          std::to_string(RTC_MAX_TIME_STEP_COUNT) + "; shorten the shutter or slow the wheel");
-    }
+    const int steps = wheel_.motion_steps(open, close, duration_);
+    const Vec3 centre = Vec3{wheel_.center_x, wheel_.center_y, 0} - geometry.origin();
     RTCGeometry inst = rtcNewGeometry(geometry.device().get(), RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst, spokes_);
     // The step count must be set before the per-step transforms.
     rtcSetGeometryTimeStepCount(inst, static_cast<unsigned>(steps));
     for (int s = 0; s < steps; ++s) {
       const double t = steps == 1 ? open : open + (close - open) * s / (steps - 1);
-      const RTCQuaternionDecomposition q =
-          rotation_about_z(wheel_.angle_at(t, duration), wheel_.center_x, wheel_.center_y);
+      const RTCQuaternionDecomposition q = rotation_about_z(wheel_.angle_at(t, duration_), centre);
       rtcSetGeometryTransformQuaternion(inst, static_cast<unsigned>(s), &q);
     }
     frame.attach(inst, part_);
@@ -68,6 +75,7 @@ class WheelGeometry final : public ObjectGeometry {
 
  private:
   const Wheel& wheel_;
+  double duration_;  // the scene's, in seconds: a wheel's speed ramps over it
   std::string label_;
   RTCScene spokes_;
   std::size_t part_;
@@ -181,7 +189,8 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
   const std::size_t part = builder.add_part({.name = label + ".spokes",
                                              .color = spoke_color,
                                              .hits = std::make_shared<QuadIndexHits>(spoke_color)});
-  return std::make_unique<WheelGeometry>(*this, label, builder.object_scene(spoke_mesh), part);
+  return std::make_unique<WheelGeometry>(*this, builder.scene().duration(), label,
+                                         builder.object_scene(spoke_mesh), part);
 }
 
 std::string Wheel::exact_unsupported(const CameraDesc& camera) const {

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "objects/wheel.h"
 #include "render/exact_frame.h"
@@ -67,8 +68,13 @@ class WheelCoverage final : public ExactCoverage {
     f_.add(value, w_.rim_color, f_.over_shutter(rim, motion, f_.tolerance) / pixel.area);
   }
 
-  // Only the spokes whose angle comes near the pixel's, as seen from the wheel centre.
-  void add_spokes(const FilmPixel& pixel, Color& value) const {
+  // Which spokes can reach a pixel during the exposure: those whose angle, seen from the wheel
+  // centre, comes within `window` of the pixel's, and how far they move across it.
+  struct SpokeReach {
+    double pixel_angle, window;
+    double crossings;  // for ExactFrame::over_shutter
+  };
+  std::optional<SpokeReach> spoke_reach(const FilmPixel& pixel) const {
     const Point2 centre = f_.film.project({w_.center_x, w_.center_y, 0}, f_.open);
     const double s = f_.film.pixels_per_unit();
     const double camera_motion = f_.camera_speed * f_.span() * s;
@@ -76,21 +82,37 @@ class WheelCoverage final : public ExactCoverage {
     const double rho = std::hypot(dx, dy), reach = f_.radius * std::numbers::sqrt2 + camera_motion;
     // A spoke's farthest points are its outer corners, on the rim's inner circle: for a wide
     // spoke well beyond spoke_outer_x, its distance along the axis.
-    if (rho - reach > w_.rim_inner_radius() * s || rho + reach < w_.hub_radius * s) return;
-    const double pixel_angle = std::atan2(dy, dx);
+    if (rho - reach > w_.rim_inner_radius() * s || rho + reach < w_.hub_radius * s) {
+      return std::nullopt;
+    }
     const double nearest = std::max(rho - reach, 0.5 * w_.spoke_width * s);
     const double window =
         (rho <= reach ? std::numbers::pi : std::asin(std::min(1.0, reach / rho))) +
         std::asin(std::min(1.0, 0.5 * w_.spoke_width * s / nearest));
-    auto spokes = [&](double t) {
-      return spoke_area(pixel.box, w_.angle_at(t, f_.duration), pixel_angle, window, t);
-    };
     const double fastest = std::max(std::abs(w_.angular_speed_at(f_.open, f_.duration)),
                                     std::abs(w_.angular_speed_at(f_.close, f_.duration)));
     const double motion = fastest * f_.span() * (rho + reach) + camera_motion;
     const double feature = std::min(1.0, w_.spoke_width * s);
-    f_.add(value, w_.spoke_color,
-           f_.over_shutter(spokes, motion / feature, f_.tolerance) / pixel.area);
+    return SpokeReach{std::atan2(dy, dx), window, motion / feature};
+  }
+
+  void add_spokes(const FilmPixel& pixel, Color& value) const {
+    const auto r = spoke_reach(pixel);
+    if (!r) return;
+    auto spokes = [&](double t) {
+      return spoke_area(pixel.box, w_.angle_at(t, f_.duration), r->pixel_angle, r->window, t);
+    };
+    f_.add(value, w_.spoke_color, f_.over_shutter(spokes, r->crossings, f_.tolerance) / pixel.area);
+  }
+
+  double work(const FilmPixel& pixel) const override {
+    const auto r = spoke_reach(pixel);
+    if (!r) return 0;
+    const double in_window =
+        r->window >= std::numbers::pi
+            ? w_.spokes
+            : std::min<double>(w_.spokes, r->window * w_.spokes / std::numbers::pi + 1);
+    return f_.fewest_evaluations(r->crossings) * in_window;
   }
 
   // The spokes' area inside the box with the wheel turned to `angle`: all of them when the

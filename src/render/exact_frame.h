@@ -40,13 +40,20 @@ struct ExactFrame {
   template <class Coverage>
   double over_shutter(Coverage&& coverage, double crossings, double part_tolerance) const {
     if (shutter.instantaneous()) return coverage(open);
-    const int panels = static_cast<int>(std::clamp(std::ceil(4 * crossings), 2.0, 32768.0));
     return integrate_adaptive(
         [&](double x) {
           const double d = shutter.density(x);
           return d > 0 ? d * coverage(open + x * span()) : 0.0;
         },
-        0.0, 1.0, part_tolerance, panels);
+        0.0, 1.0, part_tolerance, panels(crossings));
+  }
+
+  int panels(double crossings) const {
+    return static_cast<int>(std::clamp(std::ceil(4 * crossings), 2.0, 32768.0));
+  }
+  // The fewest times over_shutter() asks for the coverage: two nodes a panel and the start.
+  double fewest_evaluations(double crossings) const {
+    return shutter.instantaneous() ? 1.0 : 1.0 + 2.0 * panels(crossings);
   }
 
   // A part of `color` covering `fraction` of a pixel replaces that much of the background.
@@ -62,6 +69,10 @@ class ExactCoverage {
  public:
   virtual ~ExactCoverage() = default;
   virtual void add(const FilmPixel& pixel, Color& value) const = 0;
+  // At least how many polygon or disk areas add() computes for the pixel, from the same
+  // reach and motion it integrates with, for the exact integrator to refuse a frame that
+  // would take hours. Kinds whose cost cannot run away leave it 0.
+  virtual double work(const FilmPixel& /*pixel*/) const { return 0; }
 };
 
 }  // namespace shutter

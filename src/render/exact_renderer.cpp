@@ -1,9 +1,12 @@
 #include "render/exact_renderer.h"
 
+#include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "core/error.h"
+#include "core/stop_request.h"
 #include "render/exact_frame.h"
 #include "render/tile_loop.h"
 #include "scene/camera.h"
@@ -21,6 +24,25 @@ std::string reason(const Scene& scene, const PixelFilter& filter) {
     if (std::string why = object->exact_unsupported(scene.camera); !why.empty()) return why;
   }
   return "";
+}
+
+FilmPixel film_pixel(int px, int py, double radius) {
+  const Box2 box{px + 0.5 - radius, py + 0.5 - radius, px + 0.5 + radius, py + 0.5 + radius};
+  return {.x = px, .y = py, .box = box, .area = box.area()};
+}
+
+// The fewest areas the frame's pixels will compute (ExactCoverage::work), estimated from a
+// lattice of at most about 2^16 of them, so that the estimate costs little beside the frame.
+double frame_work(const std::vector<std::unique_ptr<ExactCoverage>>& coverages, int width,
+                  int height, double radius) {
+  const int stride = std::max(1, static_cast<int>(std::sqrt(double(width) * height / 65536.0)));
+  double work = 0;
+  for (int py = stride / 2; py < height; py += stride) {
+    for (int px = stride / 2; px < width; px += stride) {
+      for (const auto& coverage : coverages) work += coverage->work(film_pixel(px, py, radius));
+    }
+  }
+  return work * stride * stride;
 }
 
 }  // namespace
@@ -57,19 +79,29 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
                             .duration = scene_.duration(),
                             .radius = radius_,
                             .tolerance = tolerance_,
-                            .camera_speed = length(scene_.camera.velocity),
+                            .camera_speed = film.image_speed(),
                             .background = scene_.background};
   std::vector<std::unique_ptr<ExactCoverage>> coverages;
   for (const auto& object : scene_.objects) coverages.push_back(object->exact(exposure));
+  if (const double work = frame_work(coverages, width_, height_, radius_); work > max_frame_work) {
+    char estimate[32];
+    std::snprintf(estimate, sizeof estimate, "%.2g", work);
+    throw InputError(
+        scene_.source + ": frame " + std::to_string(frame) +
+        ": the exact integrator would compute some " + estimate +
+        " areas for it, well over ten minutes of work; lower the resolution, the speed or the "
+        "shutter angle, or render a reference with many samples instead, e.g. "
+        "--pattern sobol --spp 65536");
+  }
   meter.scene_built();
 
   Image image(width_, height_);
   for_each_tile(TileGrid(width_, height_), meter, [&](const TileRect& tile, TileCounters&) {
     for (int py = tile.y0; py < tile.y1; ++py) {
       for (int px = tile.x0; px < tile.x1; ++px) {
-        const Box2 box{px + 0.5 - radius_, py + 0.5 - radius_, px + 0.5 + radius_,
-                       py + 0.5 + radius_};
-        const FilmPixel pixel{.x = px, .y = py, .box = box, .area = box.area()};
+        // One exact pixel can take long where many parts cross it many times.
+        abandon_frame_if_stop_requested();
+        const FilmPixel pixel = film_pixel(px, py, radius_);
         Color value = scene_.background;
         for (const auto& coverage : coverages) coverage->add(pixel, value);
         image.at(px, py) = value;

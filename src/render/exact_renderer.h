@@ -18,9 +18,13 @@ namespace shutter {
 // each object supplies its own coverage (SceneObject::exact).
 //
 // A box filter of any radius; each object says which cameras it can be integrated under. Any
-// other setup is refused, with the reason.
+// other setup is refused, with the reason, and so is a frame whose estimated work
+// (ExactCoverage::work) passes max_frame_work, well over ten minutes at the rates docs/exact.md
+// measures.
 class ExactRenderer final : public FrameIntegrator {
  public:
+  static constexpr double max_frame_work = 1e10;
+
   ExactRenderer(const Scene& scene, int width, int height, const Shutter& shutter,
                 const PixelFilter& filter, double tolerance = 1e-5);
 

@@ -5,6 +5,7 @@
 #include "core/hash.h"
 #include "filter/positive_lobe.h"
 #include "render/tile_loop.h"
+#include "sampling/pattern_factory.h"
 
 namespace shutter {
 
@@ -21,7 +22,9 @@ FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& patte
       pattern_(pattern),
       filter_(filter),
       settings_(settings),
-      camera_(geometry.scene().camera, settings.width, settings.height) {}
+      camera_(geometry.scene().camera, settings.width, settings.height) {
+  check_point_count(pattern, static_cast<std::size_t>(settings.samples_per_pixel), "--spp");
+}
 
 Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;

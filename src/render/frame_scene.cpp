@@ -1,5 +1,6 @@
 #include "render/frame_scene.h"
 
+#include "core/error.h"
 #include "core/hash.h"
 
 namespace shutter {
@@ -13,9 +14,16 @@ FrameScene::FrameScene(const SceneGeometry& geometry, double open, double close)
     rtcAttachGeometryByID(scene_, s.geometry, static_cast<unsigned>(part_of_geometry_.size()));
     part_of_geometry_.push_back(s.part);
   }
+  if (const std::string why = geometry.motion_unsupported(open, close); !why.empty()) {
+    throw InputError(why);
+  }
   for (const auto& moving : geometry.moving()) moving->add_motion(*this, open, close);
   rtcCommitScene(scene_);
   geometry.device().check("building a frame's scene");
+  // Embree's bounds cover the motion of every time step.
+  RTCBounds bounds;
+  rtcGetSceneBounds(scene_, &bounds);
+  top_z_ = bounds.upper_z;
 }
 
 FrameScene::~FrameScene() {

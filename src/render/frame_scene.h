@@ -25,6 +25,9 @@ class FrameScene {
   const SceneGeometry& geometry() const { return geometry_; }
   void attach(RTCGeometry instance, std::size_t part);
 
+  // The largest z any of its geometry reaches during the interval (-inf for none).
+  double top_z() const { return top_z_; }
+
   // Intersects a packet of 16 rays; `valid` holds -1 for active lanes, 0 for the others.
   void intersect(const int* valid, RTCRayHit16& rays) const;
   // The value of lane `lane` after intersect(), written in place: returned by value, the
@@ -53,6 +56,7 @@ class FrameScene {
   Color background_;
   RTCScene scene_;
   std::vector<std::size_t> part_of_geometry_;  // indexed by top-level geomID
+  double top_z_;
 };
 
 }  // namespace shutter

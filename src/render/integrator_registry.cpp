@@ -61,6 +61,7 @@ const NamedTable<IntegratorEntry>& integrators() {
        {.name = "exact",
         .help = "analytic areas, the reference of every error figure",
         .uses_pattern = false,
+        .traces_rays = false,
         .unsupported =
             [](const IntegratorSetup& s) {
               return ExactRenderer::unsupported(s.geometry.scene(), s.filter);

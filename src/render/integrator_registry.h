@@ -32,6 +32,7 @@ struct IntegratorEntry {
   std::string help;
   bool uses_pattern = true;      // whether --pattern means anything to it
   bool maps_refinement = false;  // whether it fills FrameStats::refinement_map
+  bool traces_rays = true;       // whether it builds Embree's scene of each frame's motion
   std::function<std::string(const IntegratorSetup&)> unsupported;
   std::function<std::unique_ptr<FrameIntegrator>(const IntegratorSetup&)> make;
 };

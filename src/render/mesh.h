@@ -7,18 +7,19 @@
 
 namespace shutter {
 
-// Triangles in Embree's layout (float xyz vertices, three indices a triangle), built up by the
-// objects before they hand them to a GeometryBuilder.
+// Triangles in Embree's layout (xyz vertices, three indices a triangle), built up by the
+// objects before they hand them to a GeometryBuilder. Vertices stay in double precision until
+// the builder moves them to the render's origin (SceneGeometry::origin) and Embree's floats.
 struct Mesh {
-  std::vector<float> vertices;
+  std::vector<double> vertices;
   std::vector<unsigned> triangles;
 
   unsigned vertex_count() const { return static_cast<unsigned>(vertices.size() / 3); }
 
   void vertex(double x, double y, double z) {
-    vertices.push_back(static_cast<float>(x));
-    vertices.push_back(static_cast<float>(y));
-    vertices.push_back(static_cast<float>(z));
+    vertices.push_back(x);
+    vertices.push_back(y);
+    vertices.push_back(z);
   }
   void triangle(unsigned a, unsigned b, unsigned c) {
     triangles.push_back(a);

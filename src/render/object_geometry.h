@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 namespace shutter {
 
 class FrameScene;
@@ -10,6 +12,9 @@ class FrameScene;
 class ObjectGeometry {
  public:
   virtual ~ObjectGeometry() = default;
+  // Why the motion in [open, close] is more than Embree can be given, or "" when it is not.
+  virtual std::string motion_unsupported(double /*open*/, double /*close*/) const { return ""; }
+  // Only called when motion_unsupported() is "".
   virtual void add_motion(FrameScene& frame, double open, double close) const = 0;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <span>
 
@@ -41,9 +42,14 @@ class PacketTracer {
  public:
   static constexpr std::size_t packet_size = 16;
 
-  PacketTracer(const FrameScene& scene, const Camera& camera, const Shutter& shutter,
-               double open, double close)
-      : scene_(scene), camera_(camera), shutter_(shutter), open_(open), close_(close) {}
+  PacketTracer(const FrameScene& scene, const Camera& camera, const Shutter& shutter, double open,
+               double close)
+      : scene_(scene),
+        camera_(camera),
+        shutter_(shutter),
+        open_(open),
+        close_(close),
+        origin_(ray_origin(scene, camera)) {}
 
   // samples.size() <= packet_size; values receives one value per sample.
   void trace(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
@@ -77,11 +83,22 @@ class PacketTracer {
   // (absolute time) and Embree's motion blur (time in [0, 1]) use it.
   double warp(double u) const { return shutter_.instantaneous() ? 0.0 : shutter_.warp(u); }
 
+  // Where Embree's space has its zero (SceneGeometry::origin), less how far orthographic rays
+  // must move back along z to start above everything in the frame (Embree traces forward from
+  // the ray origin only): nothing where they already do, and never for the pinhole.
+  static Vec3 ray_origin(const FrameScene& scene, const Camera& camera) {
+    Vec3 origin = scene.geometry().origin();
+    if (camera.orthographic()) {
+      origin.z -= std::max(0.0, scene.top_z() + 1 - (Camera::orthographic_start_z - origin.z));
+    }
+    return origin;
+  }
+
   void write_ray(RTCRay16& rays, int lane, double x, double y, double warped) const {
     const Ray ray = camera_.ray(x, y, open_ + warped * (close_ - open_));
-    rays.org_x[lane] = static_cast<float>(ray.origin.x);
-    rays.org_y[lane] = static_cast<float>(ray.origin.y);
-    rays.org_z[lane] = static_cast<float>(ray.origin.z);
+    rays.org_x[lane] = static_cast<float>(ray.origin.x - origin_.x);
+    rays.org_y[lane] = static_cast<float>(ray.origin.y - origin_.y);
+    rays.org_z[lane] = static_cast<float>(ray.origin.z - origin_.z);
     rays.dir_x[lane] = static_cast<float>(ray.direction.x);
     rays.dir_y[lane] = static_cast<float>(ray.direction.y);
     rays.dir_z[lane] = static_cast<float>(ray.direction.z);
@@ -97,6 +114,7 @@ class PacketTracer {
   const Camera& camera_;
   const Shutter& shutter_;
   double open_, close_;
+  Vec3 origin_;
 };
 
 }  // namespace shutter

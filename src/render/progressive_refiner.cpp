@@ -12,6 +12,7 @@
 #include "render/refinement_criteria.h"
 #include "render/tile_loop.h"
 #include "render/traced_frame.h"
+#include "sampling/pattern_factory.h"
 
 namespace shutter {
 
@@ -282,6 +283,7 @@ ProgressiveRefiner::ProgressiveRefiner(const SceneGeometry& geometry, const Patt
   if (adaptive.max_spp < adaptive.initial_spp) {
     throw InputError("--max-spp must be at least --initial-spp");
   }
+  check_point_count(pattern, static_cast<std::size_t>(adaptive.max_spp), "--max-spp");
 }
 
 ProgressiveRefiner::~ProgressiveRefiner() = default;

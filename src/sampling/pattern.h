@@ -9,12 +9,18 @@
 
 namespace shutter {
 
+// The most points a pixel may ask any pattern for: --spp and --n.
+inline constexpr std::size_t max_pattern_points = std::size_t{1} << 20;
+
 // What a pattern can do, so the renderer and the refiner can decide without knowing which
 // pattern runs.
 struct PatternTraits {
   bool progressive = false;  // every prefix of a set is itself a well-spread set
   bool needs_count = false;  // the set depends on n (asking for more points changes all of them)
   bool can_fail = false;     // may place fewer points than asked for
+  // The most points it designs a set of in a few seconds; asking for more is an input error
+  // (pattern_factory.h check_point_count) rather than a wait of minutes.
+  std::size_t max_points = max_pattern_points;
 };
 
 // A sampling pattern: n points in [0,1)^dims for one pixel of one frame, from that pixel's key

@@ -74,8 +74,15 @@ const NamedTable<PatternEntry>& patterns() {
        {"semi-jittered", "jitter of --jitter-extent of the stratum", make_semi_jittered},
        {"n-rooks", "one point in each row and column (Latin hypercube)", plain<NRooksPattern>},
        {"multi-jittered", "jittered and n-rooks at once", plain<MultiJitteredPattern>},
-       {"poisson-disk", "dart throwing with a minimum distance", make_poisson_disk},
-       {"best-candidate", "Mitchell's best candidate, progressive", make_best_candidate},
+       {"poisson-disk",
+        "dart throwing with a minimum distance, up to " + std::to_string(poisson_disk_max_points) +
+            " points",
+        make_poisson_disk},
+       {"best-candidate",
+        "Mitchell's best candidate, progressive, up to " +
+            std::to_string(best_candidate_max_points(PatternSpec{}.best_candidate_quality)) +
+            " points at the default --quality (fewer at a higher one)",
+        make_best_candidate},
        {"hammersley", "i/n beside radical inverses in bases 2 and 3", constructed<make_hammersley>},
        {"halton", "radical inverses in bases 2, 3 and 5, progressive", constructed<make_halton>},
        {"larcher-pillichshammer", "i/n beside the Larcher-Pillichshammer radical inverse",
@@ -93,6 +100,13 @@ std::unique_ptr<Pattern> make_pattern(const PatternSpec& spec) {
     return std::make_unique<PaddedPattern>(patterns().at(spec.name).make(spec, 2));
   }
   return patterns().at(spec.name).make(spec, spec.dims);
+}
+
+void check_point_count(const Pattern& pattern, std::size_t n, const std::string& option) {
+  const std::size_t most = pattern.traits().max_points;
+  if (n <= most) return;
+  throw InputError(option + " " + std::to_string(n) + ": " + pattern.name() + " designs at most " +
+                   std::to_string(most) + " points per pixel in reasonable time (see --help)");
 }
 
 }  // namespace shutter

@@ -35,4 +35,8 @@ const NamedTable<PatternEntry>& patterns();
 // Throws InputError naming the valid choices when the name or a parameter is wrong.
 std::unique_ptr<Pattern> make_pattern(const PatternSpec& spec);
 
+// Throws InputError, naming `option` (--spp, --n), when a pixel would ask the pattern for more
+// points than it designs in reasonable time (PatternTraits::max_points).
+void check_point_count(const Pattern& pattern, std::size_t n, const std::string& option);
+
 }  // namespace shutter

@@ -5,14 +5,10 @@
 
 namespace shutter {
 
-namespace {
-// Orthographic rays start this far in front of the z = 0 plane, beyond any object.
-constexpr double orthographic_distance = 1e4;
-}  // namespace
-
 Camera::Camera(const CameraDesc& desc, int width, int height)
     : desc_(desc),
       orthographic_(std::holds_alternative<OrthographicProjection>(desc.projection)),
+      ray_velocity_(orthographic_ ? Vec3{desc.velocity.x, desc.velocity.y, 0} : desc.velocity),
       half_width_px_(0.5 * width),
       half_height_px_(0.5 * height) {
   // The film spans s = -1 (left, bottom) to +1 (right, top): sx = 2x/width - 1 and
@@ -36,13 +32,15 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
     pixels_per_unit_ = height / o.height;
     // origin = (center_x + sx·half·aspect, center_y + sy·half, distance), looking down -z
     const double half = 0.5 * o.height;
-    origin_at_corner_ = {o.center_x - half * aspect, o.center_y + half, orthographic_distance};
+    origin_at_corner_ = {o.center_x - half * aspect, o.center_y + half, orthographic_start_z};
     origin_per_x_ = {half * aspect * ds_dx, 0, 0};
     origin_per_y_ = {0, half * ds_dy, 0};
     direction_at_corner_ = {0, 0, -1};
   }
 }
 
-double Camera::pixels_per_unit() const { return pixels_per_unit_; }
+double Camera::pixels_per_unit() const {
+  return pixels_per_unit_;
+}
 
 }  // namespace shutter

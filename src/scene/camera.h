@@ -23,12 +23,17 @@ class Camera {
   // pinhole direction turns) and the origin moves with the camera: one branch-free formula,
   // inline, because every sample of every integrator calls it.
   Ray ray(double film_x, double film_y, double time) const {
-    return {origin_at_corner_ + origin_per_x_ * film_x + origin_per_y_ * film_y +
-                desc_.velocity * time,
-            direction_at_corner_ + direction_per_x_ * film_x + direction_per_y_ * film_y};
+    return {
+        origin_at_corner_ + origin_per_x_ * film_x + origin_per_y_ * film_y + ray_velocity_ * time,
+        direction_at_corner_ + direction_per_x_ * film_x + direction_per_y_ * film_y};
   }
 
   bool orthographic() const { return orthographic_; }
+  // How fast the image moves with the camera, in world units per second: the orthographic
+  // camera's motion along its view axis changes nothing, and its rays ignore it.
+  double image_speed() const { return length(ray_velocity_); }
+  // Orthographic rays start at this z, in front of whatever lies below it.
+  static constexpr double orthographic_start_z = 1e4;
   // Orthographic cameras: pixels per world unit.
   double pixels_per_unit() const;
   // Pinhole cameras: how far p lies in front of the pinhole, along the view axis, at `time`.
@@ -58,6 +63,7 @@ class Camera {
  private:
   CameraDesc desc_;
   bool orthographic_;
+  Vec3 ray_velocity_;          // the camera's, less the orthographic camera's motion along z
   Vec3 right_, up_, forward_;  // pinhole basis, scaled to the film at unit distance
   // ray() at film position (0, 0), time 0, and its change per pixel along x and y.
   Vec3 origin_at_corner_, origin_per_x_, origin_per_y_;

@@ -1,5 +1,6 @@
 #include "scene/toml_reader.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -10,10 +11,12 @@ namespace shutter {
 
 namespace {
 
+// The shortest text that reads back as v, so a value just past a limit never prints as the
+// limit itself (179.0001, not 179).
 std::string format_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
 }
 
 std::string range_text(double min, double max) {
@@ -45,7 +48,9 @@ void TomlReader::fail(const std::string& key, const std::string& message) const 
   fail_at(n ? n->source() : table_.source(), key, message);
 }
 
-bool TomlReader::has(const std::string& key) const { return table_.contains(key); }
+bool TomlReader::has(const std::string& key) const {
+  return table_.contains(key);
+}
 
 const toml::node* TomlReader::node(const std::string& key) {
   asked_.insert(key);
@@ -62,7 +67,8 @@ double TomlReader::element(const toml::node& n, const std::string& key, double m
   } else {
     fail_at(n.source(), key, "expected a number");
   }
-  if (!std::isfinite(v)) fail_at(n.source(), key, "must be a finite number, not " + format_number(v));
+  if (!std::isfinite(v))
+    fail_at(n.source(), key, "must be a finite number, not " + format_number(v));
   if (v < min || v > max) {
     fail_at(n.source(), key, "must be " + range_text(min, max) + " (got " + format_number(v) + ")");
   }
@@ -83,8 +89,8 @@ std::int64_t TomlReader::integer(const std::string& key, std::int64_t fallback, 
   std::int64_t v = i->get();
   if (v < min || v > max) {
     fail_at(n->source(), key,
-            "must be " + range_text(static_cast<double>(min), static_cast<double>(max)) +
-                " (got " + std::to_string(v) + ")");
+            "must be " + range_text(static_cast<double>(min), static_cast<double>(max)) + " (got " +
+                std::to_string(v) + ")");
   }
   return v;
 }
