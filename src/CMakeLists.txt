@@ -1,5 +1,6 @@
 # One static library per module, linked in layers (docs/design.md):
 #   core <- sampling, filter, scene <- render <- objects <- anim, io, analysis <- app
+# and one plug-in, oiio_plugin/, that io loads at run time.
 # A module's sources are every .cpp in its folder; the executable is a thin shell over app/.
 function(shutter_module name)
   cmake_parse_arguments(MODULE "" "" "DEPENDS" ${ARGN})
@@ -30,13 +31,24 @@ shutter_module(filter DEPENDS shutter_core)
 shutter_module(scene DEPENDS shutter_core shutter_toml)
 shutter_module(render DEPENDS shutter_sampling shutter_filter shutter_scene embree TBB::tbb)
 shutter_module(objects DEPENDS shutter_render)
-shutter_module(io DEPENDS shutter_core PkgConfig::OIIO PkgConfig::LIBAV)
+shutter_module(io DEPENDS shutter_core PkgConfig::LIBAV ${CMAKE_DL_LIBS})
 shutter_module(anim DEPENDS shutter_render shutter_io)
 shutter_module(analysis DEPENDS shutter_objects)
 shutter_module(app DEPENDS shutter_anim shutter_analysis shutter_io shutter_objects
                CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(shutter_app PRIVATE SHUTTER_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(shutter_io PRIVATE SHUTTER_FONT_DIR="${SHUTTER_FONT_DIR}")
+target_compile_definitions(shutter_io PRIVATE SHUTTER_FONT_DIR="${SHUTTER_FONT_DIR}"
+                           SHUTTER_OIIO_PLUGIN="$<TARGET_FILE:shutter_oiio>")
+
+# OpenImageIO as a plug-in, loaded by io/image_codec.cpp on the first image read or written
+# (io/image_codec.h says why). Installed where the loader looks: ../lib/shutter from bin/.
+add_library(shutter_oiio MODULE oiio_plugin/oiio_image_codec.cpp)
+target_include_directories(shutter_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shutter_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(shutter_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden)
+shutter_warnings(shutter_oiio)
+add_dependencies(shutter_io shutter_oiio)
+install(TARGETS shutter_oiio LIBRARY DESTINATION lib/shutter)
 
 # Everything, for the tests, benchmarks and fuzzer.
 add_library(shutter_lib INTERFACE)

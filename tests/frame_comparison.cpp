@@ -1,44 +1,49 @@
 #include "frame_comparison.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "io/image_file.h"
 
 namespace shutter::testing {
 
-namespace {
-
-// A read-only view of an Image as an OIIO buffer; the Image must outlive it.
-OIIO::ImageBuf view(const Image& image) {
-  const OIIO::ImageSpec spec(image.width(), image.height(), 3, OIIO::TypeDesc::FLOAT);
-  return OIIO::ImageBuf(spec, const_cast<Color*>(image.data()));
-}
-
-}  // namespace
-
+// By hand rather than through OpenImageIO's compare, which would load its 130-odd libraries
+// into every test process for a loop over pixels; tests/frame_comparison_test.cpp holds it to
+// known differences.
 FrameComparison compare_frames(const Image& frame, const Image& golden, double pixel_tolerance) {
   if (frame.width() != golden.width() || frame.height() != golden.height()) {
     throw std::runtime_error("frame and golden frame differ in size");
   }
-  const auto tolerance = static_cast<float>(pixel_tolerance);
-  const auto result = OIIO::ImageBufAlgo::compare(view(frame), view(golden), tolerance, tolerance);
-  // result.error only says that some pixel exceeded the threshold, which nfail counts.
+  FrameComparison result;
+  double squares = 0;
+  std::size_t failing = 0;
+  for (int y = 0; y < frame.height(); ++y) {
+    for (int x = 0; x < frame.width(); ++x) {
+      const Color a = frame.at(x, y), b = golden.at(x, y);
+      const double d[3] = {std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)};
+      squares += d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      const double worst = std::max({d[0], d[1], d[2]});
+      failing += worst > pixel_tolerance;
+      if (worst > result.max_error) result = {result.rmse, 0, worst, x, y};
+    }
+  }
   const double pixels = static_cast<double>(frame.width()) * frame.height();
-  return {.rmse = result.rms_error,
-          .failing_fraction = static_cast<double>(result.nfail) / pixels,
-          .max_error = result.maxerror,
-          .max_x = result.maxx,
-          .max_y = result.maxy};
+  result.rmse = std::sqrt(squares / (3 * pixels));
+  result.failing_fraction = static_cast<double>(failing) / pixels;
+  return result;
 }
 
 void write_difference(const std::string& path, const Image& frame, const Image& golden,
                       float gain) {
-  OIIO::ImageBuf difference = OIIO::ImageBufAlgo::absdiff(view(frame), view(golden));
-  difference = OIIO::ImageBufAlgo::mul(difference, gain);
   Image out(frame.width(), frame.height());
-  difference.get_pixels(difference.roi(), OIIO::TypeDesc::FLOAT, out.data());
+  for (int y = 0; y < frame.height(); ++y) {
+    for (int x = 0; x < frame.width(); ++x) {
+      const Color a = frame.at(x, y), b = golden.at(x, y);
+      out.at(x, y) = {gain * std::abs(a.r - b.r), gain * std::abs(a.g - b.g),
+                      gain * std::abs(a.b - b.b)};
+    }
+  }
   write_image(path, out);
 }
 

@@ -6,7 +6,7 @@
 
 namespace shutter::testing {
 
-// A frame against its golden frame, by OpenImageIO's comparison.
+// A frame against its golden frame: RMSE over all channels, and the pixels beyond a tolerance.
 struct FrameComparison {
   double rmse = 0;
   double failing_fraction = 0;  // pixels with a channel off by more than the pixel tolerance
