@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and renders the wagon-wheel demonstration into videos/.
+# Installs what is missing, builds, and renders the wagon-wheel demonstration into videos/,
+# saying what it is doing as it goes and, at the end, what it made and how long it took.
 #   wagon_wheel_side_by_side.mp4  instantaneous 1 spp | 360° shutter, 16 jittered space-time spp
 #   wagon_wheel_demo.mp4          four labelled panels with the true and the apparent speed:
 #                                 instantaneous 1 spp; 360° box with regular time samples;
@@ -7,10 +8,20 @@
 #                                 over two frame intervals with the same samples
 #   wagon_wheel_speed.png         apparent against true speed, measured on those renders
 #   wagon_wheel_contrast.png      how visible the spokes stay, against the shutters' transfer
+#   picket_fence_demo.mp4         the picket fence, the same four ways
 set -euo pipefail
 cd "$(dirname "$0")/.."
+start=$SECONDS
+step=0
+steps=15
+say() {  # what the next step does
+  step=$((step + 1))
+  printf '[%2d/%d %3ds] %s\n' "$step" "$steps" "$((SECONDS - start))" "$*" >&2
+}
+say "installing what is missing"
 scripts/deps.sh
-scripts/build.sh -- --target shutter  # the renderer alone: no tests or benchmarks
+say "building the renderer (the shutter target alone: no tests or benchmarks)"
+scripts/build.sh -- --target shutter
 
 shutter=build/release/src/shutter
 work=build/demo
@@ -23,12 +34,16 @@ common=(--resolution 640x360 -q)
 # Lossless intermediates, so every video is encoded once from exact frames.
 render_four_ways() {  # scene, prefix of the outputs in $work
   local scene=$1 prefix=$2
+  say "rendering $scene: instantaneous, 1 spp"
   "$shutter" render "$scene" "${common[@]}" --spp 1 --pattern random --shutter-angle 0 \
     -o "$work/${prefix}instantaneous.mkv"
+  say "rendering $scene: 360° box shutter, 16 regular samples"
   "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern regular --shutter-angle 360 \
     -o "$work/${prefix}regular.mkv"
+  say "rendering $scene: 360° box shutter, 16 joint jittered samples"
   "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered --shutter-angle 360 \
     -o "$work/${prefix}jittered.mkv"
+  say "rendering $scene: tent shutter over two frames"
   "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered \
     --shutter-open -0.5 --shutter-close 1.5 --shutter-shape tent -o "$work/${prefix}tent.mkv"
 }
@@ -41,15 +56,16 @@ labels=(--label "instantaneous shutter, 1 spp"
 # with, so at x264's veryfast (files about half the size of the default ultrafast's).
 small=(--x264-preset veryfast)
 render_four_ways "$scene" ""
-"$shutter" encode "$work/instantaneous.mkv" --crf 20 "${small[@]}" \
-  -o videos/wagon_wheel_strobing.mp4
-"$shutter" encode "$work/jittered.mkv" --crf 20 "${small[@]}" -o videos/wagon_wheel_motion_blur.mp4
+say "encoding videos/wagon_wheel_side_by_side.mp4"
 "$shutter" montage "$work/instantaneous.mkv" "$work/jittered.mkv" --crf 20 "${small[@]}" \
+  "${labels[0]}" "${labels[1]}" "${labels[4]}" "${labels[5]}" \
   -o videos/wagon_wheel_side_by_side.mp4
+say "encoding videos/wagon_wheel_demo.mp4 (four panels, with the analyser's readout)"
 "$shutter" montage "$work/instantaneous.mkv" "$work/regular.mkv" "$work/jittered.mkv" \
   "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 "${labels[@]}" "${small[@]}" \
   -o videos/wagon_wheel_demo.mp4
 
+say "measuring the apparent speed and contrast, and charting them"
 for method in instantaneous regular jittered tent; do
   "$shutter" analyze wheel "$work/$method.mkv" --scene "$scene" --csv "$work/$method.csv" >/dev/null
   cp "$work/$method.csv" "videos/wagon_wheel_$method.csv"
@@ -62,11 +78,14 @@ gnuplot -e "dir='$work'; out='videos/wagon_wheel_contrast.png'; c0=$c0" \
 # The picket fence, receding and moving 0.92 of a picket spacing per frame: the same four ways.
 fence=scenes/picket_fence.toml
 render_four_ways "$fence" fence_
+say "encoding videos/picket_fence_demo.mp4"
 "$shutter" montage "$work/fence_instantaneous.mkv" "$work/fence_regular.mkv" \
   "$work/fence_jittered.mkv" "$work/fence_tent.mkv" --columns 2 "${labels[@]}" --crf 24 \
   "${small[@]}" -o videos/picket_fence_demo.mp4
+say "measuring the picket fence's creep and flicker"
 for method in instantaneous regular jittered tent; do
   "$shutter" analyze fence "$work/fence_$method.mkv" --window 160,176,320,216 --period 12 \
-    --csv "videos/picket_fence_$method.csv" | tail -1 | sed "s/^/$method: /"
+    --csv "videos/picket_fence_$method.csv" | tail -1 | sed "s/^/picket fence, $method: /"
 done
-ls -l videos/
+echo "made in $((SECONDS - start)) s, in videos/ (the lossless renders are in $work/):"
+ls -l videos/ | awk 'NR > 1 { printf "  %-36s %6.1f MB\n", $9, $5 / 1e6 }'

@@ -9,7 +9,8 @@ target_compile_definitions(shutter_tests PRIVATE
   SHUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHUTTER_BINARY="$<TARGET_FILE:shutter>")
 add_dependencies(shutter_tests shutter)
-gtest_discover_tests(shutter_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# NO_PRETTY_VALUES: a parameter without a printer would otherwise put its bytes in the name.
+gtest_discover_tests(shutter_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
 
 # A single-node Slurm cluster started by the test itself (tests/slurm/array_test.sh); skipped,
 # with the reason, where the scheduler cannot start. Serial: it runs its own daemons.

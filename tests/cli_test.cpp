@@ -21,6 +21,29 @@ TEST(Cli, EveryCommandLineErrorExitsTwoWithOurPrefix) {
   }
 }
 
+// CLI11 said "The following arguments were not expected: 16 --sp" (its words reversed),
+// "A subcommand is required" of a typo, and "not in range" of a fraction that is in range.
+TEST(Cli, ErrorsNameTheProblemAndTheNearestValidName) {
+  const std::string render = "render " + testing::source_path("scenes/wagon_wheel.toml") + " ";
+  const std::pair<std::string, std::string> cases[] = {
+      {render + "--sp 16 -o x.mkv", "render: unknown option --sp; did you mean --spp?"},
+      {render + "--shutter-angel 360 -o x.mkv",
+       "unknown option --shutter-angel; did you mean --shutter-angle?"},
+      {"rendr", "unknown command rendr; did you mean render?"},
+      {"analyze wheell x.mkv", "analyze: unknown command wheell; did you mean wheel?"},
+      {"", "give a command: render, encode"},
+      {render + "-o x.mkv stray", "render: unexpected argument stray"},
+      {render + "--spp 16.5 -o x.mkv",
+       "--spp: expected a whole number from 1 to 1048576, not 16.5"},
+      {render + "--shutter-angle abc -o x.mkv",
+       "--shutter-angle: expected a number from 0 to 360"}};
+  for (const auto& [arguments, says] : cases) {
+    const auto r = testing::run_shutter(arguments);
+    EXPECT_EQ(r.status, 2) << arguments;
+    EXPECT_NE(r.output.find(says), std::string::npos) << arguments << "\n" << r.output;
+  }
+}
+
 TEST(Cli, HelpAndVersionSucceedAndHelpShowsEveryDefault) {
   EXPECT_EQ(testing::run_shutter("--version").status, 0);
   EXPECT_EQ(testing::run_shutter("--help").status, 0);

@@ -93,7 +93,7 @@ TEST(EarlyErrors, CommandsWithoutASceneSayWhatTheyHave) {
                            " --columns 64 -o " + (dir / "m_%04d.png"));
   ASSERT_EQ(montage.status, 0) << montage.output;
   EXPECT_EQ(read_image_size(dir / "m_0000.png"), read_image_size(dir / "m_0001.png"));
-  EXPECT_EQ(read_image_size(dir / "m_0000.png").first, 2 * 32);
+  EXPECT_EQ(read_image_size(dir / "m_0000.png").first, 2 * 32 + 8);  // two panels, one gutter
 
   const auto compare = expect_refused(
       "compare " + (dir / "a_%04d.png") + " " + (dir / "b_%04d.png"), "ends after 1 frames");

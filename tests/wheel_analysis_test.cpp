@@ -25,7 +25,7 @@ constexpr int spokes = 8;
 constexpr double stationary = fps / spokes;  // F/k = 3 rev/s
 
 TEST(TemporalAlias, PredictsTheWagonWheelSawtooth) {
-  EXPECT_DOUBLE_EQ(apparent_wheel_speed(1.0, 8, 24), 1.0);    // below F/2k: faithful
+  EXPECT_DOUBLE_EQ(apparent_wheel_speed(1.0, 8, 24), 1.0);     // below F/2k: faithful
   EXPECT_NEAR(apparent_wheel_speed(2.7, 8, 24), -0.3, 1e-12);  // just below F/k: backwards
   EXPECT_NEAR(apparent_wheel_speed(3.0, 8, 24), 0.0, 1e-12);   // F/k: frozen
   EXPECT_NEAR(apparent_wheel_speed(6.0, 8, 24), 0.0, 1e-12);   // 2F/k: frozen again
@@ -41,21 +41,23 @@ Image harmonic_frame(double angle, double modulation) {
     for (int x = 0; x < 96; ++x) {
       const double dx = x + 0.5 - 48, dy = 48 - (y + 0.5);
       const double r = std::hypot(dx, dy), phi = std::atan2(dy, dx);
-      const double v = r > 5 && r < 40 ? 0.5 + 0.5 * modulation * std::cos(spokes * (phi - angle)) : 0.5;
+      const double v =
+          r > 5 && r < 40 ? 0.5 + 0.5 * modulation * std::cos(spokes * (phi - angle)) : 0.5;
       image.at(x, y) = {float(v), float(v), float(v)};
     }
   }
   return image;
 }
 
-const WheelRing synthetic_ring{.center_x = 48, .center_y = 48, .inner_radius = 12,
-                               .outer_radius = 36, .spokes = spokes};
+const WheelRing synthetic_ring{
+    .center_x = 48, .center_y = 48, .inner_radius = 12, .outer_radius = 36, .spokes = spokes};
 
 TEST(WheelAnalyser, RecoversAKnownRotationFromSyntheticFrames) {
   for (double speed : {0.5, -1.2, 0.01, -0.004, 1.45}) {
     WheelTracker tracker(synthetic_ring, fps);
     for (int frame = 0; frame < 5; ++frame) {
-      const WheelMotion m = tracker.add(harmonic_frame(2 * std::numbers::pi * speed * frame / fps, 0.6));
+      const WheelMotion m =
+          tracker.add(harmonic_frame(2 * std::numbers::pi * speed * frame / fps, 0.6));
       EXPECT_NEAR(m.spokes.contrast, 0.6, 0.02);
       if (frame > 0) {
         ASSERT_TRUE(m.apparent_speed);
@@ -69,6 +71,30 @@ TEST(WheelAnalyser, ABlankRingHasNoContrast) {
   const SpokeMeasurement m = measure_spokes(harmonic_frame(0, 0), synthetic_ring);
   EXPECT_LT(m.contrast, 1e-6);
   EXPECT_LT(contrast_db(m.contrast), -100);
+}
+
+// The readout printed "seen -1.30 rev/s" beside a featureless disk: a spoke pattern is
+// readable only above the noise the analyser measures beside its harmonic.
+TEST(WheelAnalyser, ASpokePatternIsReadableOnlyAboveTheNoiseBesideIt) {
+  auto with_noise = [](Image image, double amplitude) {
+    std::uint64_t state = 12345;
+    for (int y = 0; y < image.height(); ++y) {
+      for (int x = 0; x < image.width(); ++x) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        const float n = static_cast<float>(amplitude * ((state >> 11) * 0x1.0p-53 - 0.5));
+        image.at(x, y) = image.at(x, y) + Color{n, n, n};
+      }
+    }
+    return image;
+  };
+  const SpokeMeasurement spokes =
+      measure_spokes(with_noise(harmonic_frame(0.3, 0.2), 0.2), synthetic_ring);
+  EXPECT_TRUE(spokes.readable()) << spokes.contrast << " " << spokes.noise_contrast;
+  EXPECT_NEAR(spokes.contrast, 0.2, 0.03);
+  const SpokeMeasurement blank =
+      measure_spokes(with_noise(harmonic_frame(0, 0), 0.2), synthetic_ring);
+  EXPECT_FALSE(blank.readable()) << blank.contrast << " " << blank.noise_contrast;
+  EXPECT_GT(blank.noise_contrast, 0);
 }
 
 // Renders frames 0..frames-1 of a one-wheel scene at `speed` and measures them.
@@ -86,12 +112,18 @@ Measured measure(double speed, double open, double close, ShutterShape shape, in
   const auto pattern = make_pattern({.name = pattern_name, .dims = 3});
   BoxFilter box;
   FrameRenderer renderer(geometry, *pattern, box,
-                         {.width = 160, .height = 90, .samples_per_pixel = spp, .seed = 1,
+                         {.width = 160,
+                          .height = 90,
+                          .samples_per_pixel = spp,
+                          .seed = 1,
                           .shutter = Shutter(open, close, shape)});
   const Wheel& w = scene.object<Wheel>(0);
   const double scale = 90 / 2.4;
-  WheelTracker tracker({.center_x = 80, .center_y = 45, .inner_radius = 1.3 * w.hub_radius * scale,
-                        .outer_radius = 0.9 * w.spoke_outer_x() * scale, .spokes = w.spokes},
+  WheelTracker tracker({.center_x = 80,
+                        .center_y = 45,
+                        .inner_radius = 1.3 * w.hub_radius * scale,
+                        .outer_radius = 0.9 * w.spoke_outer_x() * scale,
+                        .spokes = w.spokes},
                        fps);
   Measured m;
   for (int f = 0; f < frames; ++f) {
@@ -102,8 +134,12 @@ Measured measure(double speed, double open, double close, ShutterShape shape, in
   return m;
 }
 
-Measured instantaneous(double speed) { return measure(speed, 0, 0, ShutterShape::Box, 1, "random"); }
-Measured open_box(double speed) { return measure(speed, 0, 1, ShutterShape::Box, 64, "sobol"); }
+Measured instantaneous(double speed) {
+  return measure(speed, 0, 0, ShutterShape::Box, 1, "random");
+}
+Measured open_box(double speed) {
+  return measure(speed, 0, 1, ShutterShape::Box, 64, "sobol");
+}
 
 TEST(WagonWheel, InstantaneousShutterTurnsBackwardsJustBelowTheFrozenSpeed) {
   const double speed = 0.9 * stationary;
@@ -122,7 +158,8 @@ TEST(WagonWheel, OpenShutterBlursTheFrozenSpokesAway) {
   for (double speed : {stationary, 2 * stationary}) {
     const double still = contrast_db(instantaneous(speed).contrast);
     const double blurred = contrast_db(open_box(speed).contrast);
-    EXPECT_LT(blurred, still - 20) << "speed " << speed << ": " << blurred << " vs " << still << " dB";
+    EXPECT_LT(blurred, still - 20)
+        << "speed " << speed << ": " << blurred << " vs " << still << " dB";
   }
 }
 
@@ -138,7 +175,8 @@ TEST(WagonWheel, OpenShutterKeepsSlowMotionAndItsContrast) {
 TEST(WagonWheel, TentShutterOverTwoFramesSuppressesTheSidelobe) {
   const double speed = 1.4303 * stationary;
   const double box = contrast_db(measure(speed, 0, 1, ShutterShape::Box, 64, "sobol").contrast);
-  const double tent = contrast_db(measure(speed, -0.5, 1.5, ShutterShape::Tent, 64, "sobol").contrast);
+  const double tent =
+      contrast_db(measure(speed, -0.5, 1.5, ShutterShape::Tent, 64, "sobol").contrast);
   EXPECT_LT(tent, box - 10) << "tent " << tent << " dB, box " << box << " dB";
 }
 
@@ -147,7 +185,8 @@ TEST(FenceAnalyser, RecoversAShiftAndMeasuresFlicker) {
     Image image(120, 20);
     for (int y = 0; y < 20; ++y) {
       for (int x = 0; x < 120; ++x) {
-        const float v = 0.5f + 0.4f * float(std::cos(2 * std::numbers::pi * (x + 0.5 - shift) / 12));
+        const float v =
+            0.5f + 0.4f * float(std::cos(2 * std::numbers::pi * (x + 0.5 - shift) / 12));
         image.at(x, y) = {v, v, v};
       }
     }
@@ -173,9 +212,9 @@ double fence_flicker(double angle, int spp, const std::string& pattern_name) {
   const auto pattern = make_pattern({.name = pattern_name, .dims = 3});
   BoxFilter box;
   const Shutter shutter = Shutter::from_angle(angle);
-  FrameRenderer renderer(geometry, *pattern, box,
-                         {.width = 160, .height = 90, .samples_per_pixel = spp, .seed = 2,
-                          .shutter = shutter});
+  FrameRenderer renderer(
+      geometry, *pattern, box,
+      {.width = 160, .height = 90, .samples_per_pixel = spp, .seed = 2, .shutter = shutter});
   ExactRenderer reference(scene, 160, 90, shutter, box);
   const FenceWindow window{.x0 = 40, .y0 = 44, .x1 = 80, .y1 = 54, .period = 3};
   FenceTracker rendered(window), exact(window);
@@ -224,7 +263,9 @@ TEST(AnalyzeCommand, MeasuresARenderedVideoAgainstItsScene) {
   std::istringstream csv(read_text(dir / "wheel.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "frame,true_speed,predicted_speed,apparent_speed,contrast,contrast_db");
+  EXPECT_EQ(line,
+            "frame,true_speed,predicted_speed,apparent_speed,contrast,contrast_db,noise_db,"
+            "readable");
   // At 160x90 and one sample per pixel, jagged edges move each step's phase by up to ~0.01
   // rad (0.04 rev/s); over the steps that averages out.
   int rows = 0;
@@ -256,10 +297,16 @@ TEST(AnalyzeCommand, MeasuresARenderedVideoAgainstItsScene) {
   const Image plain = read_image(dir / "plain_0007.png");
   ASSERT_EQ(captioned.width(), plain.width());
   ASSERT_EQ(captioned.height(), plain.height());
-  const int panel = plain.height() / 2;
+  const int gutter = 8;
+  const int panel = (plain.height() - gutter) / 2;
+  // The gutter between the panels is black in both.
+  for (int y = panel; y < panel + gutter; ++y) {
+    for (int x = 0; x < plain.width(); ++x) ASSERT_EQ(captioned.at(x, y), (Color{0, 0, 0})) << y;
+  }
   auto changed = [&](int panel_index, int y0, int y1) {
     int count = 0;
-    for (int y = panel_index * panel + y0; y < panel_index * panel + y1; ++y) {
+    const int top = panel_index * (panel + gutter);
+    for (int y = top + y0; y < top + y1; ++y) {
       for (int x = 0; x < plain.width(); ++x) count += !(captioned.at(x, y) == plain.at(x, y));
     }
     return count;

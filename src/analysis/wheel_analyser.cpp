@@ -4,9 +4,10 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <vector>
 
-#include "core/luminance.h"
 #include "core/error.h"
+#include "core/luminance.h"
 #include "objects/wheel.h"
 #include "scene/camera.h"
 
@@ -31,8 +32,23 @@ double sample(const Image& image, double x, double y) {
 
 }  // namespace
 
+namespace {
+
+// The harmonics beside k that a k-spoke pattern does not have.
+std::vector<int> noise_harmonics(int k) {
+  std::vector<int> orders;
+  for (int d = -3; d <= 3; ++d) {
+    if (d != 0 && k + d > 0 && (k + d) % k != 0) orders.push_back(k + d);
+  }
+  return orders;
+}
+
+}  // namespace
+
 SpokeMeasurement measure_spokes(const Image& frame, const WheelRing& ring) {
   std::complex<double> harmonic = 0;
+  const std::vector<int> noise_orders = noise_harmonics(ring.spokes);
+  std::vector<std::complex<double>> noise(noise_orders.size());
   double mean = 0;
   for (int r = 0; r < radii; ++r) {
     const double radius =
@@ -43,6 +59,9 @@ SpokeMeasurement measure_spokes(const Image& frame, const WheelRing& ring) {
       const double value = sample(frame, ring.center_x + radius * std::cos(phi),
                                   ring.center_y - radius * std::sin(phi));
       harmonic += value * std::polar(1.0, -ring.spokes * phi);
+      for (std::size_t i = 0; i < noise.size(); ++i) {
+        noise[i] += value * std::polar(1.0, -noise_orders[i] * phi);
+      }
       mean += value;
     }
   }
@@ -50,6 +69,9 @@ SpokeMeasurement measure_spokes(const Image& frame, const WheelRing& ring) {
   // For I = a(1 + m cos k(φ − θ)), c_k = a·m·N/2 e^{−ikθ} and c_0 = a·N.
   m.phase = -std::arg(harmonic) / ring.spokes;
   m.contrast = mean > 0 ? 2 * std::abs(harmonic) / mean : 0;
+  double squares = 0;
+  for (const auto& c : noise) squares += std::norm(c);
+  m.noise_contrast = mean > 0 && !noise.empty() ? 2 * std::sqrt(squares / noise.size()) / mean : 0;
   return m;
 }
 

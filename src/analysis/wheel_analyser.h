@@ -17,10 +17,16 @@ struct WheelRing {
 struct SpokeMeasurement {
   double phase = 0;     // the spoke pattern's angle, radians counter-clockwise, mod 2π/k
   double contrast = 0;  // |c_k| / c_0 · 2: the modulation depth of the k-th harmonic
+  // The same depth at the harmonics beside k that no spoke pattern has (k ± 1, 2, 3, not
+  // multiples of k), RMS: what noise and blur alone give. Below a few times it, the phase
+  // is noise and no apparent speed can be read.
+  double noise_contrast = 0;
+  bool readable() const { return contrast > readable_factor * noise_contrast; }
+  static constexpr double readable_factor = 3;
 };
 
 // The k-th angular harmonic c_k = Σ I(φ) e^{−ikφ} of luminance sampled on the rings (bilinear,
-// 1024 angles on each of 8 radii), and c_0 = Σ I.
+// 1024 angles on each of 8 radii), and c_0 = Σ I; the noise harmonics likewise.
 SpokeMeasurement measure_spokes(const Image& frame, const WheelRing& ring);
 
 // Frame after frame, the apparent rotation: the step of the pattern's phase wrapped to

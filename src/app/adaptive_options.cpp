@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "app/number_list.h"
+#include "app/option_checks.h"
 #include "core/error.h"
 #include "render/integrator_registry.h"
 
@@ -38,29 +39,29 @@ void add_adaptive_options(CLI::App& cmd, AdaptiveOptions& o) {
       ->capture_default_str();
   cmd.add_option("--criteria", o.criteria,
                  "adaptive: what makes samples disagree, any of these, comma-separated, or "
-                 "none. " + criteria().help())
+                 "none. " +
+                     criteria().help())
       ->capture_default_str();
   cmd.add_option("--contrast", o.contrast, "adaptive: contrast thresholds R,G,B (Mitchell's)")
       ->capture_default_str();
   cmd.add_option("--variance-threshold", o.variance_threshold,
                  "adaptive: largest standard error of the mean luminance left alone")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(number_in(0.0, 1.0))
       ->capture_default_str();
-  cmd.add_option("--max-level", o.max_level,
-                 "corners: deepest level, squares of 2^-L pixel")
-      ->check(CLI::Range(0, max_refinement_level))
+  cmd.add_option("--max-level", o.max_level, "corners: deepest level, squares of 2^-L pixel")
+      ->check(whole_number(0, max_refinement_level))
       ->capture_default_str();
   cmd.add_option("--min-level", o.min_level,
                  "corners: level every pixel is split to in the initial phase")
-      ->check(CLI::Range(0, max_refinement_level))
+      ->check(whole_number(0, max_refinement_level))
       ->capture_default_str();
   cmd.add_flag("--jitter-initial", o.jitter_initial,
                "corners: jitter the initial samples off the lattice");
   cmd.add_option("--initial-spp", o.initial_spp, "progressive: points per pixel to start with")
-      ->check(CLI::Range(1, 5))
+      ->check(whole_number(1, 5))
       ->capture_default_str();
   cmd.add_option("--max-spp", o.max_spp, "progressive: points per pixel at most")
-      ->check(CLI::Range(1, 1 << 16))
+      ->check(whole_number(1, 1 << 16))
       ->capture_default_str();
   cmd.add_option("--refinement-map", o.refinement_map,
                  "adaptive: write where and how deep refinement went (map_%04d.png per frame)");

@@ -7,6 +7,7 @@
 #include "analysis/wheel_analyser.h"
 #include "app/commands.h"
 #include "app/number_list.h"
+#include "app/option_checks.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 #include "io/output_check.h"
@@ -82,9 +83,13 @@ void run_wheel(const AnalyzeOptions& o) {
                                : (frames->fps() > 0 ? frames->fps() : 24);
   WheelTracker tracker(ring, fps);
   std::ostringstream csv;
-  csv << "frame,true_speed,predicted_speed,apparent_speed,contrast,contrast_db\n";
+  // contrast_db and noise_db are of full modulation (0 dB: spokes black on white); an apparent
+  // speed is readable where the contrast is over SpokeMeasurement::readable_factor times the
+  // noise's, and printed as "-" where not.
+  csv << "frame,true_speed,predicted_speed,apparent_speed,contrast,contrast_db,noise_db,"
+         "readable\n";
   std::printf("%6s %10s %10s %10s %10s\n", "frame", "true", "predicted", "apparent", "contrast");
-  std::printf("%6s %10s %10s %10s %10s\n", "", "rev/s", "rev/s", "rev/s", "dB");
+  std::printf("%6s %10s %10s %10s %10s\n", "", "rev/s", "rev/s", "rev/s", "dB of full");
   std::int64_t frame = o.first_frame;
   for (auto image = std::move(first); image; image = frames->next(), ++frame) {
     const WheelMotion m = tracker.add(*image);
@@ -99,11 +104,13 @@ void run_wheel(const AnalyzeOptions& o) {
       predicted = std::to_string(apparent_wheel_speed(speed, w.spokes, fps));
     }
     const std::string apparent = m.apparent_speed ? std::to_string(*m.apparent_speed) : "";
+    const bool readable = m.spokes.readable();
     std::printf("%6lld %10s %10s %10s %10.2f\n", static_cast<long long>(frame),
                 truth.substr(0, 8).c_str(), predicted.substr(0, 8).c_str(),
-                apparent.substr(0, 8).c_str(), contrast_db(m.spokes.contrast));
+                readable ? apparent.substr(0, 8).c_str() : "-", contrast_db(m.spokes.contrast));
     csv << frame << "," << truth << "," << predicted << "," << apparent << "," << m.spokes.contrast
-        << "," << contrast_db(m.spokes.contrast) << "\n";
+        << "," << contrast_db(m.spokes.contrast) << "," << contrast_db(m.spokes.noise_contrast)
+        << "," << (readable ? 1 : 0) << "\n";
   }
   if (!o.csv.empty()) write_whole_file(o.csv, csv.str());
 }
@@ -157,7 +164,7 @@ void add_analyze_command(CLI::App& app, CommandAction& action) {
   wheel->add_option("--center", o->center, "Wheel centre X,Y in pixels (without --scene)");
   wheel->add_option("--radius", o->radius, "Outer radius of the ring to sample, pixels");
   wheel->add_option("--inner", o->inner, "Inner radius of the ring (default 0.3 x radius)");
-  wheel->add_option("--spokes", o->spokes, "Spoke count")->check(CLI::Range(1, 1024));
+  wheel->add_option("--spokes", o->spokes, "Spoke count")->check(whole_number(1, 1024));
   wheel->add_option("--fps", o->fps, "Frame rate (default: the scene's or the video's)");
   wheel->add_option("--first-frame", o->first_frame, "Frame number of the first input frame");
   wheel->add_option("--csv", o->csv, "Also write the table as CSV");

@@ -7,7 +7,7 @@
 #include "app/bench_modes.h"
 #include "app/bench_support.h"
 #include "app/commands.h"
-#include "app/whole_number_check.h"
+#include "app/option_checks.h"
 #include "io/output_check.h"
 #include "io/whole_file.h"
 #include "render/embree_device.h"
@@ -157,7 +157,7 @@ void add_bench_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--cache", o->cache, "Folder for cached stochastic references")
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->check(whole_number(0, 1024));
   cmd->add_option("--seed", o->seed, "Seed of every method's samples")->check(whole_number_64());
   cmd->add_flag("-q,--quiet", o->quiet, "No line per run");
   cmd->callback([&action, o] { action = [o] { run_bench(*o); }; });

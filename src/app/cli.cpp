@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/parse_error_text.h"
 #include "core/error.h"
 
 namespace shutter {
@@ -27,7 +28,8 @@ int run_cli(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" that succeed; every other is bad input, status 2.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
-    std::cerr << "shutter: " << e.what() << "\nshutter: see --help for the options\n";
+    std::cerr << "shutter: " << parse_error_text(app, e)
+              << "\nshutter: see --help for the options\n";
     return 2;
   }
   try {

@@ -5,6 +5,7 @@
 
 #include "analysis/image_metrics.h"
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "core/error.h"
 #include "io/frame_source.h"
 
@@ -113,7 +114,7 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--max-rmse", o->max_rmse,
                   "Exit with status 3 if the overall RMSE is larger (a NaN or infinite pixel in "
                   "either input always does)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(number_in(0.0, 1e9));
   cmd->callback([&action, o] { action = [o] { run_compare(*o); }; });
 }
 

@@ -4,6 +4,7 @@
 
 #include "analysis/convergence.h"
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "app/pattern_options.h"
 #include "core/error.h"
 #include "io/output_check.h"
@@ -90,10 +91,10 @@ void add_convergence_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--dims", o->pattern.dims, "2 (static edge) or 3 (moving edge)")
       ->check(CLI::IsMember({2, 3}));
   cmd->add_flag("--all", o->all, "Every pattern in 2D, 3D and padded 3D");
-  cmd->add_option("--trials", o->trials, "Pixels averaged per n")->check(CLI::Range(2, 1 << 20));
-  cmd->add_option("--n-min", o->n_min, "Smallest n")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--trials", o->trials, "Pixels averaged per n")->check(whole_number(2, 1 << 20));
+  cmd->add_option("--n-min", o->n_min, "Smallest n")->check(whole_number(1, 1 << 20));
   cmd->add_option("--n-max", o->n_max, "Largest n (doubling from --n-min)")
-      ->check(CLI::Range(1, 1 << 20));
+      ->check(whole_number(1, 1 << 20));
   cmd->add_option("--csv", o->csv, "Also write the curves as CSV");
   cmd->callback([&action, o] { action = [o] { run_convergence(*o); }; });
 }

@@ -2,6 +2,7 @@
 
 #include "anim/frame_range.h"
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "app/stop_signals.h"
 #include "app/video_options.h"
 #include "core/error.h"
@@ -59,7 +60,7 @@ void add_encode_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("-o,--output", o->output, "Output video (.mp4 or .mkv) or image sequence")
       ->required();
   cmd->add_option("--fps", o->fps, "Frames per second (default: the input's, else 24)")
-      ->check(CLI::Range(0.001, 1000.0));
+      ->check(number_in(0.001, 1000.0));
   add_video_options(*cmd, o->video);
   cmd->add_option("--frames", o->frames,
                   "Sequences: the frames A-B that must all be there (shards rendered apart)");

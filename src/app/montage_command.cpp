@@ -7,6 +7,7 @@
 #include "analysis/temporal_alias.h"
 #include "analysis/wheel_analyser.h"
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "app/stop_signals.h"
 #include "app/video_options.h"
 #include "core/error.h"
@@ -32,9 +33,15 @@ struct MontageOptions {
 };
 
 constexpr Color label_color{1.0f, 0.85f, 0.3f};
+constexpr Color readout_color{0.9f, 0.9f, 0.9f};
 constexpr int label_size = 18;
+constexpr int gutter = 8;  // pixels of black between panels, so that no two read as one
+// Text sits on a band of the picture darkened to this share of its light: the label's
+// luminance (0.84) against at most 0.1 under it, a WCAG contrast over 5.9:1 on any picture.
+constexpr float band_light = 0.1f;
 
-// Panels in a grid, row by row, each cell as large as the largest panel, on black.
+// Panels in a grid, row by row, each cell as large as the largest panel, gutters between, on
+// black.
 Image grid(const std::vector<Image>& panels, int columns) {
   int cell_w = 0, cell_h = 0;
   for (const Image& p : panels) {
@@ -42,16 +49,25 @@ Image grid(const std::vector<Image>& panels, int columns) {
     cell_h = std::max(cell_h, p.height());
   }
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
-  const int width = columns * cell_w, height = rows * cell_h;
+  const int width = columns * cell_w + (columns - 1) * gutter;
+  const int height = rows * cell_h + (rows - 1) * gutter;
   Image out(width + width % 2, height + height % 2);  // even, for H.264
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    const int x0 = static_cast<int>(i) % columns * cell_w,
-              y0 = static_cast<int>(i) / columns * cell_h;
+    const int x0 = static_cast<int>(i) % columns * (cell_w + gutter),
+              y0 = static_cast<int>(i) / columns * (cell_h + gutter);
     for (int y = 0; y < panels[i].height(); ++y) {
       std::copy(&panels[i].at(0, y), &panels[i].at(0, y) + panels[i].width(), &out.at(x0, y0 + y));
     }
   }
   return out;
+}
+
+// A line of text on a darkened band across the panel, rows [top, top + size + 12).
+void draw_on_band(Image& panel, int top, const std::string& text, int size, Color color) {
+  for (int y = std::max(top, 0); y < std::min(top + size + 12, panel.height()); ++y) {
+    for (int x = 0; x < panel.width(); ++x) panel.at(x, y) = panel.at(x, y) * band_light;
+  }
+  draw_text(panel, 10, top + 3, text, size, color);
 }
 
 // Per panel, what the wheel analyser sees, beside what the scene says.
@@ -70,10 +86,15 @@ class Readout {
     const Wheel& w = scene_.object<Wheel>(0);
     const double fps = scene_.animation.fps;
     const double speed = w.speed_at(static_cast<double>(frame) / fps, scene_.duration());
-    char text[128];
-    if (m.apparent_speed) {
-      std::snprintf(text, sizeof text, "true %+.2f rev/s   seen %+.2f rev/s   spokes %+.0f dB",
-                    speed, *m.apparent_speed, std::round(contrast_db(m.spokes.contrast)));
+    char text[160];
+    if (m.apparent_speed && m.spokes.readable()) {
+      std::snprintf(text, sizeof text,
+                    "true %+.2f rev/s   seen %+.2f rev/s   spokes %+.0f dB of full contrast", speed,
+                    *m.apparent_speed, std::round(contrast_db(m.spokes.contrast)));
+    } else if (m.apparent_speed) {
+      // Below the noise the phase, and so the speed, is noise: nothing is seen turning.
+      std::snprintf(text, sizeof text, "true %+.2f rev/s   seen \u2014   spokes below the noise",
+                    speed);
     } else {
       std::snprintf(text, sizeof text, "true %+.2f rev/s", speed);
     }
@@ -114,10 +135,10 @@ void run_montage(const MontageOptions& o) {
     for (std::size_t i = 0; i < panels.size(); ++i) {
       // Measure before drawing, so the labels never disturb the analyser.
       const std::string reading = readout ? readout->line(i, panels[i], frame) : "";
-      if (!o.labels.empty()) draw_text(panels[i], 10, 8, o.labels[i], label_size, label_color);
+      if (!o.labels.empty()) draw_on_band(panels[i], 0, o.labels[i], label_size, label_color);
       if (readout) {
-        draw_text(panels[i], 10, panels[i].height() - label_size - 14, reading, label_size - 2,
-                  {0.9f, 0.9f, 0.9f});
+        draw_on_band(panels[i], panels[i].height() - label_size - 10, reading, label_size - 2,
+                     readout_color);
       }
     }
     const Image composed = grid(panels, columns);
@@ -145,12 +166,12 @@ void add_montage_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("-o,--output", o->output, "Output video or image sequence")->required();
   cmd->add_option("--label", o->labels, "A caption for each input, in order (repeat it)");
   cmd->add_option("--columns", o->columns, "Panels per row (default: all in one row)")
-      ->check(CLI::Range(1, 64));
+      ->check(whole_number(1, 64));
   cmd->add_option(
       "--readout", o->readout_scene,
       "A wheel scene: write its true speed and the speed each panel appears to turn at");
   cmd->add_option("--fps", o->fps, "Frames per second (default: the first input's)")
-      ->check(CLI::Range(0.001, 1000.0));
+      ->check(number_in(0.001, 1000.0));
   add_video_options(*cmd, o->video);
   cmd->callback([&action, o] { action = [o] { run_montage(*o); }; });
 }

@@ -9,11 +9,11 @@
 #include "anim/sequence_renderer.h"
 #include "app/adaptive_options.h"
 #include "app/commands.h"
+#include "app/option_checks.h"
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
 #include "app/stop_signals.h"
 #include "app/video_options.h"
-#include "app/whole_number_check.h"
 #include "core/error.h"
 #include "core/stop_request.h"
 #include "io/background_sink.h"
@@ -286,18 +286,18 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->required();
   cmd->add_option("--frames", o->frames, "Frames A-B or A (default: all)");
   cmd->add_option("--resolution", o->resolution, "WxH (default: the scene's)");
-  cmd->add_option("--spp", o->spp, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--spp", o->spp, "Samples per pixel")->check(whole_number(1, 1 << 20));
   add_pattern_options(*cmd, o->pattern);
   cmd->add_option("--shutter-angle", o->shutter_angle,
                   "Shutter angle in degrees, 0 = instantaneous (default: the scene's)")
-      ->check(CLI::Range(0.0, 360.0));
+      ->check(number_in(0.0, 360.0));
   cmd->add_option("--shutter-open", o->shutter_open,
                   "When the shutter opens, as a fraction of the frame interval after the frame "
                   "(alone: an instantaneous shutter at that time)")
-      ->check(CLI::Range(-4.0, 4.0));
+      ->check(number_in(-4.0, 4.0));
   cmd->add_option("--shutter-close", o->shutter_close,
                   "When it closes (may reach beyond the frame interval; alone: it opens at 0)")
-      ->check(CLI::Range(-4.0, 4.0));
+      ->check(number_in(-4.0, 4.0));
   cmd->add_option("--shutter-shape", o->shutter_shape, "Shutter shape. " + shutter_shapes().help())
       ->check(CLI::IsMember(shutter_shapes().names()))
       ->capture_default_str();
@@ -310,7 +310,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   add_adaptive_options(*cmd, o->adaptive);
   cmd->add_option("--tolerance", o->tolerance,
                   "exact: absolute error allowed per pixel and moving part")
-      ->check(CLI::Range(1e-12, 1e-1))
+      ->check(number_in(1e-12, 1e-1))
       ->capture_default_str();
   cmd->add_option("--filter", o->filter, "Spatial filter. " + filters().help())
       ->check(CLI::IsMember(filters().names()))
@@ -325,7 +325,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                       ")");
   cmd->add_option("--seed", o->seed, "Seed of every random choice")->check(whole_number_64());
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->check(whole_number(0, 1024));
   cmd->add_option("--embree-isa", o->embree_isa,
                   "The most Embree's kernels may use: frames are bit-identical for any thread "
                   "count, and on every machine too when this is pinned (e.g. avx2)")

@@ -7,8 +7,8 @@
 #include "analysis/power_spectrum.h"
 #include "app/commands.h"
 #include "app/number_list.h"
+#include "app/option_checks.h"
 #include "app/pattern_options.h"
-#include "app/whole_number_check.h"
 #include "core/error.h"
 #include "core/file_extension.h"
 #include "core/hash.h"
@@ -143,7 +143,7 @@ void add_samples_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<SamplesOptions>();
   CLI::App* cmd = app.add_subcommand("samples", "Write or picture one pixel's sample points");
   add_pattern_options(*cmd, o->pattern);
-  cmd->add_option("--n", o->n, "Number of points")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--n", o->n, "Number of points")->check(whole_number(1, 1 << 20));
   cmd->add_option("--dims", o->pattern.dims, "2 (x, y) or 3 (x, y, t)")
       ->check(CLI::IsMember({2, 3}));
   cmd->add_option("--seed", o->seed, "Seed")->check(whole_number_64());
