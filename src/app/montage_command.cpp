@@ -93,7 +93,7 @@ class Readout {
                     *m.apparent_speed, std::round(contrast_db(m.spokes.contrast)));
     } else if (m.apparent_speed) {
       // Below the noise the phase, and so the speed, is noise: nothing is seen turning.
-      std::snprintf(text, sizeof text, "true %+.2f rev/s   seen \u2014   spokes below the noise",
+      std::snprintf(text, sizeof text, "true %+.2f rev/s   seen --   spokes below the noise",
                     speed);
     } else {
       std::snprintf(text, sizeof text, "true %+.2f rev/s", speed);
