@@ -7,18 +7,25 @@ set logscale xy
 set grid
 set key outside right top noenhanced
 set termoption noenhanced
-# Distinct colours for up to 16 methods; adaptive methods also get dashes (by name, below).
-set linetype cycle 16
-array palette[16] = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", \
-  "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#000000", "#aec7e8", "#ffbb78", "#98df8a", \
-  "#ff9896", "#c5b0d5"]
-do for [i = 1:16] { set linetype i lc rgb palette[i] lw 1.5 pt 7 ps 0.5 }
+# One colour per method, the same in every chart: a pattern's padded variant shares its colour
+# with an open marker and a dotted line; the adaptive refiners have colours no pattern has, and
+# dashes.
+names = "regular random jittered semi-jittered n-rooks multi-jittered poisson-disk " . \
+  "best-candidate hammersley halton larcher-pillichshammer sobol adaptive-corners " . \
+  "adaptive-progressive-sobol adaptive-progressive-sobol-from-1 adaptive-progressive-sobol-from-2"
+colours = "#7f7f7f #bcbd22 #1f77b4 #aec7e8 #8c564b #e377c2 #9467bd #ff7f0e #2ca02c #17becf " . \
+  "#c49c94 #000080 #d62728 #000000 #555555 #aaaaaa"
+padded(m) = strstrt(m, "-padded") > 0
+base(m) = padded(m) ? m[1:strstrt(m, "-padded") - 1] : m
+index_of(m) = sum [i = 1:words(names)] (word(names, i) eq base(m) ? i : 0)
+colour(m) = index_of(m) > 0 ? word(colours, index_of(m)) : "#000000"
+dashes(m) = padded(m) ? 3 : (strstrt(m, "adaptive") > 0 ? 2 : 1)
+marker(m) = padded(m) ? 6 : 7
 if (term eq "svg") { set terminal svg size 1500,1400 dynamic font "DejaVu Sans,11"; ext = ".svg" } \
 else { set terminal pngcairo size 1500,1400 font "DejaVu Sans,11"; ext = ".png" }
 
 scenes = "wagon_wheel picket_fence checkerboard"
 methods = system("tail -n +2 ".csv." | cut -d, -f3 | awk '!seen[$0]++' | tr '\n' ' '")
-dashes(m) = (strstrt(m, "adaptive") > 0) ? 2 : 1
 # Column numbers of the CSV.
 c_scene = 1; c_method = 3; c_spp = 8; c_angle = 9; c_frames = 12; c_wall = 14; c_rmse = 18
 c_flicker = 20
@@ -38,23 +45,29 @@ do for [chart in "seconds samples flicker"] {
     font ",14"
   do for [s in scenes] {
     set title s noenhanced
+    # The legend beside the panel, once for the charts whose legend is the same for every scene
+    # (the samples chart's carries each scene's slopes); every panel keeps the same width.
+    set lmargin at screen 0.07
+    set rmargin at screen 0.76
+    if (chart eq "samples" || s eq word(scenes, 1)) { set key at screen 0.99, graph 1 right top } \
+    else { unset key }
     set xlabel (chart eq "samples" ? "samples per pixel" : "seconds per frame (2 threads)")
     set ylabel (chart eq "flicker" ? "flicker" : "RMSE")
     if (chart eq "seconds") {
       plot for [i = 1:words(methods)] csv \
         using (per_frame(s, word(methods, i))):(row(s, word(methods, i)) ? column(c_rmse) : NaN) \
-        with linespoints lt i dt dashes(word(methods, i)) title word(methods, i)
+        with linespoints lw 1.5 ps 0.5 lc rgb colour(word(methods, i)) pt marker(word(methods, i)) dt dashes(word(methods, i)) title word(methods, i)
     }
     if (chart eq "samples") {
       plot for [i = 1:words(methods)] csv \
         using (row(s, word(methods, i)) ? column(c_spp) : NaN):(row(s, word(methods, i)) ? column(c_rmse) : NaN) \
-        with linespoints lt i dt dashes(word(methods, i)) \
+        with linespoints lw 1.5 ps 0.5 lc rgb colour(word(methods, i)) pt marker(word(methods, i)) dt dashes(word(methods, i)) \
         title sprintf("%s (slope %.2f)", word(methods, i), slope(s, word(methods, i)))
     }
     if (chart eq "flicker") {
       plot for [i = 1:words(methods)] csv \
         using (per_frame(s, word(methods, i))):(row(s, word(methods, i)) ? column(c_flicker) : NaN) \
-        with linespoints lt i dt dashes(word(methods, i)) title word(methods, i)
+        with linespoints lw 1.5 ps 0.5 lc rgb colour(word(methods, i)) pt marker(word(methods, i)) dt dashes(word(methods, i)) title word(methods, i)
     }
   }
   unset multiplot
