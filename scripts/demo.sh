@@ -77,14 +77,15 @@ gnuplot -e "dir='$work'; out='videos/wagon_wheel_contrast.png'; c0=$c0" \
   scripts/plot_wagon_wheel_contrast.gp
 # The picket fence, receding and moving 0.92 of a picket spacing per frame: the same four ways.
 fence=scenes/picket_fence.toml
+fence_window=160,176,320,216  # where the fence analyser looks: on screen, and below
 render_four_ways "$fence" fence_
 say "encoding videos/picket_fence_demo.mp4"
 "$shutter" montage "$work/fence_instantaneous.mkv" "$work/fence_regular.mkv" \
   "$work/fence_jittered.mkv" "$work/fence_tent.mkv" --columns 2 "${labels[@]}" --crf 24 \
-  "${small[@]}" -o videos/picket_fence_demo.mp4
+  --fence-window "$fence_window" --fence-period 12 "${small[@]}" -o videos/picket_fence_demo.mp4
 say "measuring the picket fence's creep and flicker"
 for method in instantaneous regular jittered tent; do
-  "$shutter" analyze fence "$work/fence_$method.mkv" --window 160,176,320,216 --period 12 \
+  "$shutter" analyze fence "$work/fence_$method.mkv" --window "$fence_window" --period 12 \
     --csv "videos/picket_fence_$method.csv" | tail -1 | sed "s/^/picket fence, $method: /"
 done
 echo "made in $((SECONDS - start)) s, in videos/ (the lossless renders are in $work/):"

@@ -4,10 +4,10 @@
 #include <optional>
 #include <vector>
 
-#include "analysis/temporal_alias.h"
-#include "analysis/wheel_analyser.h"
 #include "app/commands.h"
+#include "app/number_list.h"
 #include "app/option_checks.h"
+#include "app/panel_readouts.h"
 #include "app/stop_signals.h"
 #include "app/video_options.h"
 #include "core/error.h"
@@ -15,8 +15,6 @@
 #include "io/make_sink.h"
 #include "io/output_check.h"
 #include "io/text_overlay.h"
-#include "objects/scene_loader.h"
-#include "objects/wheel.h"
 
 namespace shutter {
 
@@ -26,6 +24,8 @@ struct MontageOptions {
   std::vector<std::string> inputs;
   std::vector<std::string> labels;
   std::string readout_scene;
+  std::string fence_window;
+  double fence_period = 12;
   int columns = 0;
   std::string output;
   double fps = 0;
@@ -70,41 +70,21 @@ void draw_on_band(Image& panel, int top, const std::string& text, int size, Colo
   draw_text(panel, 10, top + 3, text, size, color);
 }
 
-// Per panel, what the wheel analyser sees, beside what the scene says.
-class Readout {
- public:
-  Readout(const std::string& scene_path, std::size_t panels) : scene_(load_scene(scene_path)) {
-    trackers_.resize(panels);
+// The readout the options ask for: of a wheel scene, of a fence window, or none.
+std::unique_ptr<PanelReadout> make_readout(const MontageOptions& o, std::size_t panels) {
+  if (!o.readout_scene.empty() && !o.fence_window.empty()) {
+    throw InputError("montage: give --readout or --fence-window, not both");
   }
-  std::string line(std::size_t panel, const Image& image, std::int64_t frame) {
-    auto& tracker = trackers_[panel];
-    if (!tracker) {
-      tracker.emplace(ring_for_wheel(scene_, 0, image.width(), image.height()),
-                      scene_.animation.fps);
-    }
-    const WheelMotion m = tracker->add(image);
-    const Wheel& w = scene_.object<Wheel>(0);
-    const double fps = scene_.animation.fps;
-    const double speed = w.speed_at(static_cast<double>(frame) / fps, scene_.duration());
-    char text[160];
-    if (m.apparent_speed && m.spokes.readable()) {
-      std::snprintf(text, sizeof text,
-                    "true %+.2f rev/s   seen %+.2f rev/s   spokes %+.0f dB of full contrast", speed,
-                    *m.apparent_speed, std::round(contrast_db(m.spokes.contrast)));
-    } else if (m.apparent_speed) {
-      // Below the noise the phase, and so the speed, is noise: nothing is seen turning.
-      std::snprintf(text, sizeof text, "true %+.2f rev/s   seen --   spokes below the noise",
-                    speed);
-    } else {
-      std::snprintf(text, sizeof text, "true %+.2f rev/s", speed);
-    }
-    return text;
+  if (!o.readout_scene.empty()) return std::make_unique<WheelReadout>(o.readout_scene, panels);
+  if (o.fence_window.empty()) return nullptr;
+  FenceWindow window{.period = o.fence_period};
+  parse_numbers("--fence-window", o.fence_window, &window.x0, &window.y0, &window.x1, &window.y1);
+  if (!(window.x0 < window.x1 && window.y0 < window.y1 && window.x0 >= 0 && window.y0 >= 0)) {
+    throw InputError("montage: --fence-window " + o.fence_window + ": expected X0,Y0,X1,Y1 with "
+                     "0 <= X0 < X1 and 0 <= Y0 < Y1");
   }
-
- private:
-  Scene scene_;
-  std::vector<std::optional<WheelTracker>> trackers_;
-};
+  return std::make_unique<FenceReadout>(window, panels);
+}
 
 void run_montage(const MontageOptions& o) {
   catch_stop_signals();
@@ -118,8 +98,7 @@ void run_montage(const MontageOptions& o) {
   // More columns than panels would only add empty ones: at most one row.
   const int panel_count = static_cast<int>(sources.size());
   const int columns = o.columns > 0 ? std::min(o.columns, panel_count) : panel_count;
-  std::optional<Readout> readout;
-  if (!o.readout_scene.empty()) readout.emplace(o.readout_scene, sources.size());
+  const std::unique_ptr<PanelReadout> readout = make_readout(o, sources.size());
   std::unique_ptr<FrameSink> sink;
   for (std::int64_t frame = 0;; ++frame) {
     stop_if_requested(o.output);
@@ -135,6 +114,7 @@ void run_montage(const MontageOptions& o) {
     for (std::size_t i = 0; i < panels.size(); ++i) {
       // Measure before drawing, so the labels never disturb the analyser.
       const std::string reading = readout ? readout->line(i, panels[i], frame) : "";
+      if (readout) readout->mark(panels[i]);
       if (!o.labels.empty()) draw_on_band(panels[i], 0, o.labels[i], label_size, label_color);
       if (readout) {
         draw_on_band(panels[i], panels[i].height() - label_size - 10, reading, label_size - 2,
@@ -170,6 +150,12 @@ void add_montage_command(CLI::App& app, CommandAction& action) {
   cmd->add_option(
       "--readout", o->readout_scene,
       "A wheel scene: write its true speed and the speed each panel appears to turn at");
+  cmd->add_option("--fence-window", o->fence_window,
+                  "X0,Y0,X1,Y1: outline this window on each panel and write the pickets' apparent "
+                  "motion in it and its flicker (shutter analyze fence)");
+  cmd->add_option("--fence-period", o->fence_period, "The pickets' period in the window, pixels")
+      ->check(number_in(1, 1e4))
+      ->capture_default_str();
   cmd->add_option("--fps", o->fps, "Frames per second (default: the first input's)")
       ->check(number_in(0.001, 1000.0));
   add_video_options(*cmd, o->video);
