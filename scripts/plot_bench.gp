@@ -37,12 +37,21 @@ slope(s, m) = real(system(sprintf( \
   "sx+=x; sy+=y; sxx+=x*x; sxy+=x*y} END {d=n*sxx-sx*sx; print (n>1 && d!=0) ? (n*sxy-sx*sy)/d : 0}' %s", \
   s, m, csv)))
 
-do for [chart in "seconds samples flicker"] {
+# "budget" is the seconds chart for the small budgets (2 to 30 ms a frame), where the winners of
+# docs/performance.md's table are too close to read off the full range.
+do for [chart in "seconds budget samples flicker"] {
   set output out."_".chart.ext
   set multiplot layout 3,1 title (chart eq "flicker" ? \
     "Flicker (frame-to-frame error change) against seconds per frame" : \
-    "RMSE against the reference, by ".(chart eq "seconds" ? "seconds per frame" : "samples per pixel")) \
+    (chart eq "budget" ? "RMSE against the reference at small budgets (2-30 ms a frame)" : \
+    "RMSE against the reference, by ".(chart eq "samples" ? "samples per pixel" : "seconds per frame"))) \
     font ",14"
+  if (chart eq "budget") {
+    set xrange [0.002:0.03]; set yrange [0.003:0.2]
+    set xtics ("2 ms" 0.002, "5 ms" 0.005, "10 ms" 0.01, "20 ms" 0.02, "30 ms" 0.03)
+  } else {
+    set xrange [*:*]; set yrange [*:*]; set xtics autofreq
+  }
   do for [s in scenes] {
     set title s noenhanced
     # The legend beside the panel, once for the charts whose legend is the same for every scene
@@ -53,7 +62,7 @@ do for [chart in "seconds samples flicker"] {
     else { unset key }
     set xlabel (chart eq "samples" ? "samples per pixel" : "seconds per frame (2 threads)")
     set ylabel (chart eq "flicker" ? "flicker" : "RMSE")
-    if (chart eq "seconds") {
+    if (chart eq "seconds" || chart eq "budget") {
       plot for [i = 1:words(methods)] csv \
         using (per_frame(s, word(methods, i))):(row(s, word(methods, i)) ? column(c_rmse) : NaN) \
         with linespoints lw 1.5 ps 0.5 lc rgb colour(word(methods, i)) pt marker(word(methods, i)) dt dashes(word(methods, i)) title word(methods, i)
