@@ -37,6 +37,9 @@ shutter_module(analysis DEPENDS shutter_objects)
 shutter_module(app DEPENDS shutter_anim shutter_analysis shutter_io shutter_objects
                CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(shutter_app PRIVATE SHUTTER_VERSION="${PROJECT_VERSION}")
+# Every app/ file includes CLI11, whose parsing is most of its compile time: compiled in
+# batches, the header is read once a batch (a unity build), not once a file.
+set_target_properties(shutter_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 target_compile_definitions(shutter_io PRIVATE SHUTTER_FONT_DIR="${SHUTTER_FONT_DIR}"
                            SHUTTER_OIIO_PLUGIN="$<TARGET_FILE:shutter_oiio>")
 

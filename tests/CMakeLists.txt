@@ -3,6 +3,8 @@ include(GoogleTest)
 
 file(GLOB SHUTTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(shutter_tests ${SHUTTER_TEST_SOURCES})
+# GoogleTest's header is most of each test file's compile time: compiled in batches.
+set_target_properties(shutter_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_link_libraries(shutter_tests PRIVATE shutter_lib GTest::gtest GTest::gtest_main)
 shutter_warnings(shutter_tests)
 target_compile_definitions(shutter_tests PRIVATE
