@@ -28,13 +28,14 @@ std::pair<std::size_t, std::size_t> find_frame_number(const std::string& path, s
 std::optional<FramePattern> FramePattern::parse(const std::string& path) {
   const auto [percent, end] = find_frame_number(path, 0);
   if (percent == std::string::npos) return std::nullopt;
-  const std::string digits = path.substr(percent + 1, end - percent - 2);
-  if (digits.size() > 2 || (!digits.empty() && std::stoi(digits) > 32)) {
-    throw InputError(path + ": frame number width over 32 digits");
+  int width = 0;
+  for (std::size_t i = percent + 1; i + 1 < end; ++i) {
+    width = width * 10 + (path[i] - '0');
+    if (width > 32) throw InputError(path + ": frame number width over 32 digits");
   }
   FramePattern p;
   p.text_ = path;
-  p.width_ = digits.empty() ? 0 : std::stoi(digits);
+  p.width_ = width;
   const std::filesystem::path full(path.substr(0, percent));
   p.directory_ = full.has_parent_path() ? full.parent_path().string() : ".";
   p.prefix_ = path.substr(0, percent);

@@ -88,9 +88,11 @@ Scene parse_scene(std::string_view text, const std::string& source_name) {
   }
   top.finish();
   if (scene.objects.empty()) {
-    top.fail("",
-             "the scene has no objects ([[wheel]], [[fence]] or [[checkerboard]]): "
-             "nothing to render");
+    std::string kinds;
+    for (const ObjectKind& kind : object_kinds()) {
+      kinds += (kinds.empty() ? "[[" : ", [[") + kind.name + "]]";
+    }
+    top.fail("", "the scene has no objects (" + kinds + "): nothing to render");
   }
   return scene;
 }
