@@ -18,26 +18,20 @@ std::string wheel_scene_path() {
   return testing::source_path("scenes/wagon_wheel.toml");
 }
 
-testing::CommandResult expect_refused(const std::string& arguments, const std::string& says) {
-  const auto r = testing::run_shutter(arguments);
-  EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
-  EXPECT_NE(r.output.find(says), std::string::npos) << arguments << "\n" << r.output;
-  return r;
-}
-
 // A bad --stats path, an -o naming a directory and a bench -o in a missing folder failed only
 // after the render or the matrix; a full-size render here would take minutes, so exit 2 with
 // nothing written shows the check came first.
 TEST(EarlyErrors, OutputsThatCannotBeWrittenAreRefusedBeforeAnyWork) {
   const testing::TempDir dir;
   const std::string render = "render " + wheel_scene_path() + " --spp 1024 -q ";
-  expect_refused(render + "-o " + (dir / "v.mkv") + " --stats " + (dir / "no/s.json"),
-                 "--stats " + (dir / "no/s.json") + ": the folder");
+  testing::expect_refused(render + "-o " + (dir / "v.mkv") + " --stats " + (dir / "no/s.json"),
+                          "--stats " + (dir / "no/s.json") + ": the folder");
   std::filesystem::create_directory(dir.path() / "folder");
-  expect_refused(render + "-o " + (dir / "folder"), "is a directory");
-  expect_refused("bench -o " + (dir / "no/b.csv"), "-o " + (dir / "no/b.csv") + ": the folder");
-  expect_refused("convergence --csv " + (dir / "no/c.csv"), "--csv");
-  expect_refused("samples -o " + (dir / "no/p.png"), "-o");
+  testing::expect_refused(render + "-o " + (dir / "folder"), "is a directory");
+  testing::expect_refused("bench -o " + (dir / "no/b.csv"),
+                          "-o " + (dir / "no/b.csv") + ": the folder");
+  testing::expect_refused("convergence --csv " + (dir / "no/c.csv"), "--csv");
+  testing::expect_refused("samples -o " + (dir / "no/p.png"), "-o");
   std::filesystem::remove(dir.path() / "folder");
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
@@ -51,7 +45,7 @@ TEST(EarlyErrors, AWheelTooFastForEmbreeIsRefusedBeforeTheFirstFrameNamingTheFra
   const std::string render = "render " + (dir / "ramp.toml") +
                              " --resolution 32x18 --shutter-angle 360 -q -o " +
                              (dir / "f_%04d.png");
-  expect_refused(render, "first at frame 307");
+  testing::expect_refused(render, "first at frame 307");
   EXPECT_FALSE(std::filesystem::exists(dir / "f_0000.png"));
   // The frames before it are fine, and the exact integrator has no motion steps to run out of.
   EXPECT_EQ(testing::run_shutter(render + " --frames 300-306").status, 0);
@@ -95,11 +89,11 @@ TEST(EarlyErrors, CommandsWithoutASceneSayWhatTheyHave) {
   EXPECT_EQ(read_image_size(dir / "m_0000.png"), read_image_size(dir / "m_0001.png"));
   EXPECT_EQ(read_image_size(dir / "m_0000.png").first, 2 * 32 + 8);  // two panels, one gutter
 
-  const auto compare = expect_refused(
+  const auto compare = testing::expect_refused(
       "compare " + (dir / "a_%04d.png") + " " + (dir / "b_%04d.png"), "ends after 1 frames");
   EXPECT_EQ(compare.output.find("rmse"), std::string::npos) << compare.output;
 
-  const auto encode = expect_refused(
+  const auto encode = testing::expect_refused(
       "encode " + (dir / "a_%04d.png") + " --frames 0-999999999999999999 -o " + (dir / "e.mkv"),
       "a frame pattern has frames");
   EXPECT_EQ(encode.output.find("scene"), std::string::npos) << encode.output;

@@ -18,12 +18,6 @@ std::string scene_path() {
   return testing::source_path("scenes/wagon_wheel.toml");
 }
 
-void expect_refused(const std::string& arguments, const std::string& says) {
-  const auto r = testing::run_shutter(arguments);
-  EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
-  EXPECT_NE(r.output.find(says), std::string::npos) << arguments << "\n" << r.output;
-}
-
 // A degenerate up vector passed the loader (0 < 0 is false) and then aborted inside Embree.
 TEST(Hardening, AZeroOrVanishingUpVectorIsRefusedByTheLoader) {
   for (const char* up : {"[0, 0, 0]", "[0, 1e-300, 0]", "[0, 0, -2]"}) {
@@ -42,10 +36,12 @@ TEST(Hardening, AZeroOrVanishingUpVectorIsRefusedByTheLoader) {
 TEST(Hardening, OutOfRangeSeedsAndResolutionsAreRefused) {
   const testing::TempDir dir;
   const std::string out = " -q -o " + (dir / "x.mkv");
-  expect_refused("render " + scene_path() + " --seed=-1" + out, "--seed");
-  expect_refused("render " + scene_path() + " --seed 18446744073709551616" + out, "--seed");
-  expect_refused("render " + scene_path() + " --resolution 4294967360x36" + out, "--resolution");
-  expect_refused("samples --seed=-1 -o " + (dir / "p.csv"), "--seed");
+  testing::expect_refused("render " + scene_path() + " --seed=-1" + out, "--seed");
+  testing::expect_refused("render " + scene_path() + " --seed 18446744073709551616" + out,
+                          "--seed");
+  testing::expect_refused("render " + scene_path() + " --resolution 4294967360x36" + out,
+                          "--resolution");
+  testing::expect_refused("samples --seed=-1 -o " + (dir / "p.csv"), "--seed");
   const auto top =
       testing::run_shutter("render " + scene_path() +
                            " --frames 0 --resolution 32x18 --seed 18446744073709551615" + out);
@@ -55,19 +51,19 @@ TEST(Hardening, OutOfRangeSeedsAndResolutionsAreRefused) {
 // Two outputs naming one file raced: the frame could be replaced by its map, a video by JSON.
 TEST(Hardening, OutputsThatNameTheSameFileAreRefusedBeforeRendering) {
   const testing::TempDir dir;
-  expect_refused("render " + scene_path() + " --frames 0 --integrator adaptive -q -o " +
-                     (dir / "f_%04d.png") + " --refinement-map " + (dir / "f_%04d.png"),
-                 "both name");
-  expect_refused("render " + scene_path() + " --frames 0 -q -o " + (dir / "v.mkv") + " --stats " +
-                     (dir / "./v.mkv"),
-                 "both name");
+  testing::expect_refused("render " + scene_path() + " --frames 0 --integrator adaptive -q -o " +
+                              (dir / "f_%04d.png") + " --refinement-map " + (dir / "f_%04d.png"),
+                          "both name");
+  testing::expect_refused("render " + scene_path() + " --frames 0 -q -o " + (dir / "v.mkv") +
+                              " --stats " + (dir / "./v.mkv"),
+                          "both name");
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
 // FFV1 cannot slice a frame one pixel wide: an input error, not "internal error".
 TEST(Hardening, AFrameTooNarrowForFfv1IsBadInput) {
   const testing::TempDir dir;
-  expect_refused(
+  testing::expect_refused(
       "render " + scene_path() + " --frames 0 --resolution 1x18 -q -o " + (dir / "w.mkv"),
       "FFV1 needs at least 2x2");
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
@@ -84,14 +80,15 @@ TEST(Hardening, AnalysersRefuseRingsWindowsAndRangesThatMeanNothing) {
   const std::string wheel = "analyze wheel " + video + " --center 32,18 --spokes 8";
   for (const char* bad : {" --radius nan", " --radius inf", " --radius 1e308",
                           " --radius 10 --inner inf", " --radius 10 --inner 12", " --radius 40"}) {
-    expect_refused(wheel + bad, "ring");
+    testing::expect_refused(wheel + bad, "ring");
   }
-  expect_refused("analyze wheel " + video + " --center 500,500 --radius 10", "inside");
-  expect_refused(wheel + " --radius 10 --fps -5", "--fps");
-  expect_refused(wheel + " --radius 10 --fps nan", "--fps");
-  expect_refused("analyze fence " + video + " --window 0,0,60,30 --period nan", "--period");
-  expect_refused("convergence --n-min 64 --n-max 16", "--n-max");
-  expect_refused("convergence --n-min 16 --n-max 16", "two sample counts");
+  testing::expect_refused("analyze wheel " + video + " --center 500,500 --radius 10", "inside");
+  testing::expect_refused(wheel + " --radius 10 --fps -5", "--fps");
+  testing::expect_refused(wheel + " --radius 10 --fps nan", "--fps");
+  testing::expect_refused("analyze fence " + video + " --window 0,0,60,30 --period nan",
+                          "--period");
+  testing::expect_refused("convergence --n-min 64 --n-max 16", "--n-max");
+  testing::expect_refused("convergence --n-min 16 --n-max 16", "two sample counts");
   EXPECT_EQ(testing::run_shutter(wheel + " --radius 10").status, 0);
 }
 
@@ -102,8 +99,9 @@ TEST(Hardening, ResumeRefusesFramesOfAnotherSize) {
   auto r =
       testing::run_shutter("render " + scene_path() + " --frames 0-1 --resolution 32x18" + out);
   ASSERT_EQ(r.status, 0) << r.output;
-  expect_refused("render " + scene_path() + " --frames 0-3 --resolution 64x36 --resume" + out,
-                 "another render");
+  testing::expect_refused(
+      "render " + scene_path() + " --frames 0-3 --resolution 64x36 --resume" + out,
+      "another render");
   EXPECT_FALSE(std::filesystem::exists(dir / "f_0002.exr"));
   r = testing::run_shutter("render " + scene_path() + " --frames 0-3 --resolution 32x18 --resume" +
                            out);
@@ -133,9 +131,10 @@ TEST(Hardening, AnImageDeclaringAHugeSizeIsRefusedBeforeItIsAllocated) {
   std::ofstream(dir / "huge.png", std::ios::binary)
       << "\x89PNG\r\n\x1a\n" + chunk("IHDR", header) +
              chunk("IDAT", std::string("\x78\x9c\x03\x00", 4)) + chunk("IEND", "");
-  expect_refused("compare " + (dir / "huge.png") + " " + (dir / "huge.png"),
-                 "declares 60000x60000");
-  expect_refused("encode " + (dir / "huge.png") + " -o " + (dir / "v.mkv"), "declares 60000x60000");
+  testing::expect_refused("compare " + (dir / "huge.png") + " " + (dir / "huge.png"),
+                          "declares 60000x60000");
+  testing::expect_refused("encode " + (dir / "huge.png") + " -o " + (dir / "v.mkv"),
+                          "declares 60000x60000");
 }
 
 // A 1000-fps FFV1 video read back with no average rate, so readers took it for 24 fps.
@@ -222,11 +221,11 @@ TEST(Hardening, AnExactFrameOfHoursIsRefusedWithItsEstimate) {
   const testing::TempDir dir;
   std::ofstream(dir / "slow.toml")
       << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius = 0.2\nspeed = 30\n";
-  expect_refused("render " + (dir / "slow.toml") +
-                     " --integrator exact --shutter-angle 360 "
-                     "--frames 3 -q -o " +
-                     (dir / "slow_%04d.exr"),
-                 "frame 3: the exact integrator would compute some");
+  testing::expect_refused("render " + (dir / "slow.toml") +
+                              " --integrator exact --shutter-angle 360 "
+                              "--frames 3 -q -o " +
+                              (dir / "slow_%04d.exr"),
+                          "frame 3: the exact integrator would compute some");
   EXPECT_FALSE(std::filesystem::exists(dir / "slow_0003.exr"));
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <span>
@@ -36,6 +38,14 @@ struct CommandResult {
 // Runs the shutter binary with `arguments` (shell-quoted by the caller), after the shell
 // commands in `setup` (resource limits, signal dispositions) when given.
 CommandResult run_shutter(const std::string& arguments, const std::string& setup = "");
+
+// Runs shutter and expects it to refuse the input: exit status 2 and a message saying `says`.
+inline CommandResult expect_refused(const std::string& arguments, const std::string& says) {
+  const auto r = run_shutter(arguments);
+  EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
+  EXPECT_NE(r.output.find(says), std::string::npos) << arguments << "\n" << r.output;
+  return r;
+}
 
 // Whether counts that should each be `expected` pass a chi-square test at the bound the
 // statistical tests use: the degrees of freedom (counts - 1) plus six standard deviations, so

@@ -13,7 +13,7 @@ FenceMotion FenceTracker::add(const Image& frame) {
   const FenceWindow& w = window_;
   if (w.x0 < 0 || w.y0 < 0 || w.x1 > frame.width() || w.y1 > frame.height() || w.x0 >= w.x1 ||
       w.y0 >= w.y1) {
-    throw std::invalid_argument("the fence window lies outside the frame");
+    throw std::invalid_argument("the fence window is empty or lies outside the frame");
   }
   std::complex<double> component = 0;
   double sum = 0;

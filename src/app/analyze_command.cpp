@@ -83,9 +83,9 @@ void run_wheel(const AnalyzeOptions& o) {
                                : (frames->fps() > 0 ? frames->fps() : 24);
   WheelTracker tracker(ring, fps);
   std::ostringstream csv;
-  // contrast_db and noise_db are of full modulation (0 dB: spokes black on white); an apparent
-  // speed is readable where the contrast is over SpokeMeasurement::readable_factor times the
-  // noise's, and printed as "-" where not.
+  // contrast_db and noise_db are of a modulation depth of 1 (a sinusoid from black to twice
+  // its mean); an apparent speed is readable where the contrast is over
+  // SpokeMeasurement::readable_factor times the noise's, and printed as "-" where not.
   csv << "frame,true_speed,predicted_speed,apparent_speed,contrast,contrast_db,noise_db,"
          "readable\n";
   std::printf("%6s %10s %10s %10s %10s\n", "frame", "true", "predicted", "apparent", "contrast");

@@ -78,11 +78,8 @@ std::unique_ptr<PanelReadout> make_readout(const MontageOptions& o, std::size_t 
   if (!o.readout_scene.empty()) return std::make_unique<WheelReadout>(o.readout_scene, panels);
   if (o.fence_window.empty()) return nullptr;
   FenceWindow window{.period = o.fence_period};
+  // The fence tracker refuses a window that is empty or leaves the frame, on the first frame.
   parse_numbers("--fence-window", o.fence_window, &window.x0, &window.y0, &window.x1, &window.y1);
-  if (!(window.x0 < window.x1 && window.y0 < window.y1 && window.x0 >= 0 && window.y0 >= 0)) {
-    throw InputError("montage: --fence-window " + o.fence_window + ": expected X0,Y0,X1,Y1 with "
-                     "0 <= X0 < X1 and 0 <= Y0 < Y1");
-  }
   return std::make_unique<FenceReadout>(window, panels);
 }
 

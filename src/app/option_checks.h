@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace shutter {
@@ -11,26 +12,12 @@ namespace shutter {
 // in range 1 to 1048576" of a fraction given to a whole-number option, and its integer
 // conversion wraps "-1" and saturates "18446744073709551616" into a valid seed.
 
-// A 64-bit unsigned value given as plain digits.
-inline CLI::Validator whole_number_64() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        std::uint64_t value = 0;
-        const char* end = text.data() + text.size();
-        const auto [stop, error] = std::from_chars(text.data(), end, value);
-        if (text.empty() || error != std::errc() || stop != end) {
-          return "expected a whole number from 0 to 18446744073709551615, not " + text;
-        }
-        return "";
-      },
-      "");
-}
-
-// A whole number from min to max.
-inline CLI::Validator whole_number(long long min, long long max) {
+// A whole number from min to max, given as plain digits (a sign for a signed type).
+template <class Integer>
+CLI::Validator whole_number(Integer min, Integer max) {
   return CLI::Validator(
       [min, max](std::string& text) -> std::string {
-        long long value = 0;
+        Integer value = 0;
         const char* end = text.data() + text.size();
         const auto [stop, error] = std::from_chars(text.data(), end, value);
         if (text.empty() || error != std::errc() || stop != end || value < min || value > max) {
@@ -40,6 +27,11 @@ inline CLI::Validator whole_number(long long min, long long max) {
         return "";
       },
       "INT in [" + std::to_string(min) + " - " + std::to_string(max) + "]");
+}
+
+// A 64-bit unsigned value: a seed. Its help keeps CLI11's type name alone (UINT).
+inline CLI::Validator whole_number_64() {
+  return whole_number<std::uint64_t>(0, std::numeric_limits<std::uint64_t>::max()).description("");
 }
 
 // A finite number from min to max.

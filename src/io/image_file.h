@@ -9,8 +9,8 @@ namespace shutter {
 // The largest side read_image() accepts: the renderer's largest frame.
 inline constexpr int max_image_side = 8192;
 
-// Writes a frame through OpenImageIO (io/image_codec.h), atomically: .exr as 32-bit float linear RGB, .png (and
-// any other 8-bit format) as sRGB. Errors name the file.
+// Writes a frame through OpenImageIO (io/image_codec.h), atomically: .exr as 32-bit float
+// linear RGB, .png (and any other 8-bit format) as sRGB. Errors name the file.
 void write_image(const std::string& path, const Image& image);
 
 // Reads an image as linear RGB: 8-bit files are taken to be sRGB, float files linear.
