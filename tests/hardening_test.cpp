@@ -215,12 +215,12 @@ TEST(Hardening, TheOrthographicCameraSeesEveryZAndIgnoresMotionAlongIt) {
   }
 }
 
-// 1024 thin spokes at 30 rev/s took the exact integrator 175 s a frame at 64x36; at 640x360 it
-// would take hours. It is refused at once, with its estimate.
+// 1024 thin spokes turning ever faster (so not integrated period by period), 1.7 turns an
+// exposure: at 640x360 the frame would take hours. It is refused at once, with its estimate.
 TEST(Hardening, AnExactFrameOfHoursIsRefusedWithItsEstimate) {
   const testing::TempDir dir;
   std::ofstream(dir / "slow.toml")
-      << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius = 0.2\nspeed = 30\n";
+      << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius = 0.2\nspeed_ramp = [40, 41]\n";
   testing::expect_refused("render " + (dir / "slow.toml") +
                               " --integrator exact --shutter-angle 360 "
                               "--frames 3 -q -o " +

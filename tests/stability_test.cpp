@@ -72,24 +72,30 @@ Image board_reference(const SceneGeometry& board) {
   return render_pattern(board, {.name = "jittered"}, 1024, 256, 144, 0, 0, 99);
 }
 
-// Regular sampling's moiré does not go away with more samples: from 4 to 16 spp its far-field
-// error stays (measured 0.071 at both) while jittered sampling's halves (0.048 to 0.023).
-TEST(Stability, RegularSamplingShowsMoireOnTheCheckerboardAndJitteredStaysQuiet) {
+// Regular sampling's moiré: on the checkerboard's still far field, a 2D lattice of 2x2, 4x4 and
+// 8x8 positions per pixel errs well beyond jittered sampling with as many positions, at every
+// count and seed. Its structured error falls as the lattice gets finer, as jittered's noise
+// does, so regular sampling needs about four times the samples for jittered's error. (In 3D
+// at a 0° shutter a 16-sample lattice is 2x2 positions at 4 instants, no finer than 4
+// samples, which is why the counts here are 2D.) Figures in docs/testing.md.
+TEST(Stability, RegularSamplingShowsMoireOnTheCheckerboardAtEveryCount) {
   Loaded board("checkerboard");
   const Image reference = board_reference(board.geometry);
-  auto error = [&](const PatternSpec& p, int spp, std::uint64_t seed) {
-    return far_field_low_pass_error(render_pattern(board.geometry, p, spp, 256, 144, 0, 0, seed),
-                                    reference);
+  auto error = [&](const char* name, int spp, std::uint64_t seed) {
+    return far_field_low_pass_error(
+        render_pattern(board.geometry, {.name = name, .dims = 2}, spp, 256, 144, 0, 0, seed),
+        reference);
   };
-  const double regular_4 = error({.name = "regular"}, 4, 1);
-  const double regular_16 = error({.name = "regular"}, 16, 1);
-  EXPECT_GT(regular_16, 0.8 * regular_4);
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const double jittered_4 = error({.name = "jittered"}, 4, seed);
-    const double jittered_16 = error({.name = "jittered"}, 16, seed);
-    EXPECT_LT(jittered_16, 0.6 * jittered_4) << "seed " << seed;
-    EXPECT_GT(regular_16, 2.5 * jittered_16) << "seed " << seed;
+  double previous_regular = 1;
+  for (int spp : {4, 16, 64}) {
+    const double regular = error("regular", spp, 1);
+    EXPECT_LT(regular, 0.75 * previous_regular) << spp << " spp: a finer lattice";
+    previous_regular = regular;
+    for (std::uint64_t seed : {1, 2, 3}) {
+      EXPECT_GT(regular, 1.4 * error("jittered", spp, seed)) << spp << " spp, seed " << seed;
+    }
   }
+  EXPECT_GT(error("regular", 16, 1), 0.8 * error("jittered", 4, 1));
 }
 
 // Regular space-time sampling strobes a turning wheel: its error against exact stays well

@@ -252,6 +252,7 @@ void run_render(const RenderOptions& o) {
                               .adaptive = o.adaptive.settings(),
                               .tolerance = o.tolerance};
   const auto renderer = make_integrator(o.integrator, setup);
+  renderer->check_frames(frames);
   auto sink = std::make_unique<BackgroundSink>(make_sink(o.output, {.width = settings.width,
                                                                     .height = settings.height,
                                                                     .fps = scene.animation.fps,

@@ -31,6 +31,8 @@ class Shutter {
   double open() const { return open_; }
   double close() const { return close_; }
   bool instantaneous() const { return close_ <= open_; }
+  // Whether every open instant counts the same: the box, and a trapezoid without ramps.
+  bool uniform() const { return shape_ != ShutterShape::Gaussian && ramp_ == 0; }
 
   // Where in [0, 1] of the open interval a pattern's t falls after importance mapping. Every
   // sample asks, and the box shape (the default) needs no mapping: that case is inline.

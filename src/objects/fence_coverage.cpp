@@ -127,6 +127,14 @@ class FenceCoverage final : public ExactCoverage {
     f_.add(value, fence_.color, area / pixel.area);
   }
 
+  FilmFootprint footprint() const override {
+    FilmFootprint regions;
+    for (const auto& reach : reach_) {
+      if (reach) regions.push_back({.box = reach->box});
+    }
+    return regions;
+  }
+
  private:
   const Fence& fence_;
   const ExactFrame& f_;

@@ -1,5 +1,6 @@
 // The wheel's exact coverage: disk–box areas for the hub and rim, clipped convex polygons for
 // the spokes, each integrated over the exposure.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -33,9 +34,32 @@ double wrap_angle(double a) {
   return a;
 }
 
+// The spokes repeat every 1/spokes of a turn. Where one exposure spans whole such periods, at
+// a constant speed through a uniform shutter seen by a still camera, every period adds the
+// same area to a pixel: the exposure is `whole` periods of `length` (fractions of the
+// exposure) and a remainder. Integrating one period and the remainder is exact at any speed,
+// where panels over the whole exposure would need to be finer than a period, thousands of
+// times over.
+struct SpokePeriods {
+  double whole, length;
+};
+
+std::optional<SpokePeriods> spoke_periods(const Wheel& w, const ExactFrame& f) {
+  if (f.shutter.instantaneous() || !f.shutter.uniform() || f.camera_speed != 0 ||
+      w.speed_start != w.speed_end) {
+    return std::nullopt;
+  }
+  const double turned = std::abs(w.angle_at(f.close, f.duration) - w.angle_at(f.open, f.duration));
+  const double period = two_pi / w.spokes;
+  const double whole = std::floor(turned / period);
+  if (whole < 1) return std::nullopt;
+  return SpokePeriods{whole, period / turned};
+}
+
 class WheelCoverage final : public ExactCoverage {
  public:
-  WheelCoverage(const Wheel& wheel, const ExactFrame& frame) : w_(wheel), f_(frame) {}
+  WheelCoverage(const Wheel& wheel, const ExactFrame& frame)
+      : w_(wheel), f_(frame), periods_(spoke_periods(wheel, frame)) {}
 
   void add(const FilmPixel& pixel, Color& value) const override {
     add_hub_and_rim(pixel, value);
@@ -102,7 +126,28 @@ class WheelCoverage final : public ExactCoverage {
     auto spokes = [&](double t) {
       return spoke_area(pixel.box, w_.angle_at(t, f_.duration), r->pixel_angle, r->window, t);
     };
-    f_.add(value, w_.spoke_color, f_.over_shutter(spokes, r->crossings, f_.tolerance) / pixel.area);
+    const double area = periods_ ? over_periods(spokes, r->crossings)
+                                 : f_.over_shutter(spokes, r->crossings, f_.tolerance);
+    f_.add(value, w_.spoke_color, area / pixel.area);
+  }
+
+  // K whole periods and a remainder r: K + 1 copies of [0, r] and K of [r, period], each to
+  // its share of the tolerance.
+  template <class Spokes>
+  double over_periods(const Spokes& spokes, double crossings) const {
+    const double k = periods_->whole, period = periods_->length;
+    const double r = std::max(0.0, 1 - k * period);
+    const double head = f_.over_part_of_shutter(spokes, 0, r, crossings, f_.tolerance / (2 * (k + 1)));
+    const double tail = f_.over_part_of_shutter(spokes, r, period, crossings, f_.tolerance / (2 * k));
+    return (k + 1) * head + k * tail;
+  }
+
+  FilmFootprint footprint() const override {
+    const Point2 a = f_.film.project({w_.center_x, w_.center_y, 0}, f_.open);
+    const Point2 b = f_.film.project({w_.center_x, w_.center_y, 0}, f_.close);
+    const Box2 path{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x),
+                    std::max(a.y, b.y)};
+    return {{.box = path, .radius = w_.radius * f_.film.pixels_per_unit()}};
   }
 
   double work(const FilmPixel& pixel) const override {
@@ -112,7 +157,9 @@ class WheelCoverage final : public ExactCoverage {
         r->window >= std::numbers::pi
             ? w_.spokes
             : std::min<double>(w_.spokes, r->window * w_.spokes / std::numbers::pi + 1);
-    return f_.fewest_evaluations(r->crossings) * in_window;
+    const double evaluations = periods_ ? 2 * f_.fewest_evaluations(r->crossings * periods_->length)
+                                        : f_.fewest_evaluations(r->crossings);
+    return evaluations * in_window;
   }
 
   // The spokes' area inside the box with the wheel turned to `angle`: all of them when the
@@ -148,6 +195,7 @@ class WheelCoverage final : public ExactCoverage {
 
   const Wheel& w_;
   const ExactFrame& f_;
+  std::optional<SpokePeriods> periods_;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "filter/shutter.h"
 #include "render/adaptive_simpson.h"
 #include "render/exact_area.h"
+#include "render/film_footprint.h"
 #include "scene/camera.h"
 
 namespace shutter {
@@ -40,16 +41,25 @@ struct ExactFrame {
   template <class Coverage>
   double over_shutter(Coverage&& coverage, double crossings, double part_tolerance) const {
     if (shutter.instantaneous()) return coverage(open);
+    return over_part_of_shutter(coverage, 0.0, 1.0, crossings, part_tolerance);
+  }
+  // The same over [from, to] of the open interval (fractions of it); `crossings` is still the
+  // whole exposure's.
+  template <class Coverage>
+  double over_part_of_shutter(Coverage&& coverage, double from, double to, double crossings,
+                              double part_tolerance) const {
     return integrate_adaptive(
         [&](double x) {
           const double d = shutter.density(x);
           return d > 0 ? d * coverage(open + x * span()) : 0.0;
         },
-        0.0, 1.0, part_tolerance, panels(crossings));
+        from, to, part_tolerance, panels(crossings * (to - from)));
   }
 
+  // Capped only so that the count fits an int: a frame that would need anywhere near as many
+  // is refused first by its work (ExactCoverage::work).
   int panels(double crossings) const {
-    return static_cast<int>(std::clamp(std::ceil(4 * crossings), 2.0, 32768.0));
+    return static_cast<int>(std::clamp(std::ceil(4 * crossings), 2.0, 1e9));
   }
   // The fewest times over_shutter() asks for the coverage: two nodes a panel and the start.
   double fewest_evaluations(double crossings) const {
@@ -73,6 +83,10 @@ class ExactCoverage {
   // reach and motion it integrates with, for the exact integrator to refuse a frame that
   // would take hours. Kinds whose cost cannot run away leave it 0.
   virtual double work(const FilmPixel& /*pixel*/) const { return 0; }
+  // Where on the film add() can add anything during the exposure. Coverages add, which is
+  // right only where no two objects cover the same point at once: the exact integrator
+  // refuses a frame whose objects' footprints meet.
+  virtual FilmFootprint footprint() const = 0;
 };
 
 }  // namespace shutter

@@ -68,21 +68,52 @@ ExactRenderer::ExactRenderer(const Scene& scene, int width, int height, const Sh
   }
 }
 
+struct ExactRenderer::Exposure {
+  Exposure(const ExactRenderer& r, std::int64_t number)
+      : film(r.scene_.camera, r.width_, r.height_),
+        interval(r.shutter_.interval_of(number, r.scene_.frame_duration())),
+        frame{.film = film,
+              .shutter = r.shutter_,
+              .open = interval.open,
+              .close = interval.close,
+              .duration = r.scene_.duration(),
+              .radius = r.radius_,
+              .tolerance = r.tolerance_,
+              .camera_speed = film.image_speed(),
+              .background = r.scene_.background} {
+    for (const auto& object : r.scene_.objects) coverages.push_back(object->exact(frame));
+  }
+  Camera film;
+  Shutter::Interval interval;
+  ExactFrame frame;
+  std::vector<std::unique_ptr<ExactCoverage>> coverages;
+};
+
+std::unique_ptr<const ExactRenderer::Exposure> ExactRenderer::expose(std::int64_t frame) const {
+  auto exposure = std::make_unique<const Exposure>(*this, frame);
+  std::vector<FilmFootprint> footprints;
+  for (const auto& coverage : exposure->coverages) footprints.push_back(coverage->footprint());
+  // Only what falls inside some pixel's filter square counts.
+  const Box2 film{-radius_, -radius_, width_ + radius_, height_ + radius_};
+  if (const auto pair = first_overlap(footprints, film)) {
+    throw InputError(scene_.source + ": frame " + std::to_string(frame) + ": " +
+                     scene_.label(pair->first) + " and " + scene_.label(pair->second) +
+                     " may cover the same part of the film; the exact integrator adds objects' "
+                     "coverages and does not resolve which is in front. Move them apart, or "
+                     "render a reference with many samples instead, e.g. --pattern sobol "
+                     "--spp 65536");
+  }
+  return exposure;
+}
+
+void ExactRenderer::check_frames(std::span<const std::int64_t> frames) const {
+  for (const std::int64_t frame : frames) expose(frame);
+}
+
 Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
-  const Camera film(scene_.camera, width_, height_);
-  const auto [open, close] = shutter_.interval_of(frame, scene_.frame_duration());
-  const ExactFrame exposure{.film = film,
-                            .shutter = shutter_,
-                            .open = open,
-                            .close = close,
-                            .duration = scene_.duration(),
-                            .radius = radius_,
-                            .tolerance = tolerance_,
-                            .camera_speed = film.image_speed(),
-                            .background = scene_.background};
-  std::vector<std::unique_ptr<ExactCoverage>> coverages;
-  for (const auto& object : scene_.objects) coverages.push_back(object->exact(exposure));
+  const auto exposure = expose(frame);
+  const auto& coverages = exposure->coverages;
   if (const double work = frame_work(coverages, width_, height_, radius_); work > max_frame_work) {
     char estimate[32];
     std::snprintf(estimate, sizeof estimate, "%.2g", work);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "core/image.h"
@@ -13,9 +14,11 @@ namespace shutter {
 
 // The `exact` integrator, the reference of every error figure: for each pixel, the exact area
 // of every flat part inside the pixel's box-filter square, integrated over the shutter and
-// weighted by its shape, by adaptive Simpson quadrature to `tolerance` per moving part. Parts
-// never overlap, so a pixel is the background plus Σ (colour − background) · coverage, and
-// each object supplies its own coverage (SceneObject::exact).
+// weighted by its shape, by adaptive Simpson quadrature to `tolerance` per moving part. An
+// object's parts never overlap, so a pixel is the background plus Σ (colour − background) ·
+// coverage, and each object supplies its own coverage (SceneObject::exact). Which of two
+// objects is in front is not resolved: a frame where they may cover the same point at once is
+// refused, naming them.
 //
 // A box filter of any radius; each object says which cameras it can be integrated under. Any
 // other setup is refused, with the reason, and so is a frame whose estimated work
@@ -29,12 +32,17 @@ class ExactRenderer final : public FrameIntegrator {
                 const PixelFilter& filter, double tolerance = 1e-5);
 
   Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
+  void check_frames(std::span<const std::int64_t> frames) const override;
 
   // Why the scene or options cannot be rendered exactly, and what to do instead; "" if they
   // can.
   static std::string unsupported(const Scene& scene, const PixelFilter& filter);
 
  private:
+  struct Exposure;
+  // The frame's exposure and its objects' coverages; InputError where objects may overlap.
+  std::unique_ptr<const Exposure> expose(std::int64_t frame) const;
+
   const Scene& scene_;
   int width_, height_;
   Shutter shutter_;

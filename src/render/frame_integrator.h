@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "core/image.h"
 
@@ -26,6 +27,10 @@ class FrameIntegrator {
  public:
   virtual ~FrameIntegrator() = default;
   virtual Image render(std::int64_t frame, FrameStats* stats = nullptr) const = 0;
+  // Throws InputError for the first of `frames` that render() would refuse, so that a run
+  // refuses before it writes anything. Integrators that render every frame they are made for
+  // keep this.
+  virtual void check_frames(std::span<const std::int64_t> /*frames*/) const {}
 };
 
 }  // namespace shutter
