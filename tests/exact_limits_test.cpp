@@ -93,9 +93,11 @@ std::string substituted(std::string text, const std::string& key, const std::str
 }
 
 TEST(ExactLimits, ObjectsThatMayOverlapAreRefusedNamingThem) {
-  const std::string fence = substituted(substituted(fence_before_wheel, "%X%", "-1.8"), "%V%", "0.4");
-  for (const auto& [text, names] : {std::pair{std::string(overlapping_wheels), "wheel[0] and wheel[1]"},
-                                    std::pair{fence, "and fence[0]"}}) {
+  const std::string fence =
+      substituted(substituted(fence_before_wheel, "%X%", "-1.8"), "%V%", "0.4");
+  for (const auto& [text, names] :
+       {std::pair{std::string(overlapping_wheels), "wheel[0] and wheel[1]"},
+        std::pair{fence, "and fence[0]"}}) {
     const Scene scene = parse_scene(text, "overlap.toml");
     try {
       exact_at(scene, 0);
@@ -115,7 +117,8 @@ TEST(ExactLimits, ObjectsApartAgreeWithSamplesAndARangeThatMeetsIsRefusedUpFront
   const std::string text = substituted(substituted(fence_before_wheel, "%X%", "-9"), "%V%", "24");
   const Scene scene = parse_scene(text, "approach.toml");
   for (std::int64_t frame : {0, 2}) {
-    EXPECT_LT(frame_error(exact_at(scene, frame), sobol_at(scene, frame, 4096)).rmse, 0.002) << frame;
+    EXPECT_LT(frame_error(exact_at(scene, frame), sobol_at(scene, frame, 4096)).rmse, 0.002)
+        << frame;
   }
   EXPECT_THROW(exact_at(scene, 4), InputError);
 
@@ -148,8 +151,7 @@ TEST(ExactLimits, ThousandsOfTurnsPerExposureGiveTheRotationalAverage) {
       int checked = 0;
       for (int py = 0; py < 36; ++py) {
         for (int px = 0; px < 64; ++px) {
-          const double rho_centre =
-              std::hypot(left + (px + 0.5) * pixel, top - (py + 0.5) * pixel);
+          const double rho_centre = std::hypot(left + (px + 0.5) * pixel, top - (py + 0.5) * pixel);
           const double margin = pixel;  // the pixel lies wholly inside the spokes' annulus
           if (rho_centre - margin < w.hub_radius + 0.1 || rho_centre + margin > w.spoke_outer_x()) {
             continue;
@@ -159,7 +161,7 @@ TEST(ExactLimits, ThousandsOfTurnsPerExposureGiveTheRotationalAverage) {
           for (int a = 0; a < n; ++a) {
             for (int b = 0; b < n; ++b) {
               expected += spokes_turn_average(w, std::hypot(left + (px + (a + 0.5) / n) * pixel,
-                                                     top - (py + (b + 0.5) / n) * pixel));
+                                                            top - (py + (b + 0.5) / n) * pixel));
             }
           }
           EXPECT_NEAR(image.at(px, py).r, expected / (n * n), 3e-5) << px << "," << py;
@@ -179,8 +181,22 @@ TEST(ExactLimits, PeriodsAndRemainderAgreeWithQuadratureOverTheExposure) {
   Scene ramped = periodic;
   ramped.object<Wheel>(0).speed_end = 40 * (1 + 1e-13);
   for (std::int64_t frame : {1, 5}) {
-    EXPECT_LT(largest_red_difference(exact_at(periodic, frame), exact_at(ramped, frame)), 2e-5) << frame;
+    EXPECT_LT(largest_red_difference(exact_at(periodic, frame), exact_at(ramped, frame)), 2e-5)
+        << frame;
   }
+}
+
+// Thousands of pickets each crossing the film thousands of times in one exposure: the fence's
+// work counts them, and the frame is refused at once rather than taking days.
+TEST(ExactLimits, AFenceOfDaysIsRefusedWithItsEstimate) {
+  const testing::TempDir dir;
+  std::ofstream(dir / "fast_fence.toml")
+      << "[camera]\ntype = \"orthographic\"\nresolution = [64, 36]\nheight = 2.4\n"
+         "[[fence]]\npickets = 2000\nvelocity = 20000\norigin = [-1000, -0.5, 0]\n";
+  testing::expect_refused("render " + (dir / "fast_fence.toml") +
+                              " --integrator exact --shutter-angle 360 --frames 0 -q -o " +
+                              (dir / "f_%d.exr"),
+                          "frame 0: the exact integrator would compute some");
 }
 
 }  // namespace

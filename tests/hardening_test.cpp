@@ -219,8 +219,8 @@ TEST(Hardening, TheOrthographicCameraSeesEveryZAndIgnoresMotionAlongIt) {
 // exposure: at 640x360 the frame would take hours. It is refused at once, with its estimate.
 TEST(Hardening, AnExactFrameOfHoursIsRefusedWithItsEstimate) {
   const testing::TempDir dir;
-  std::ofstream(dir / "slow.toml")
-      << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius = 0.2\nspeed_ramp = [40, 41]\n";
+  std::ofstream(dir / "slow.toml") << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius "
+                                      "= 0.2\nspeed_ramp = [40, 41]\n";
   testing::expect_refused("render " + (dir / "slow.toml") +
                               " --integrator exact --shutter-angle 360 "
                               "--frames 3 -q -o " +

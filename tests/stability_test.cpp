@@ -5,29 +5,32 @@
 #include <cmath>
 #include <vector>
 
-#include "objects/wheel.h"
-#include "objects/fence.h"
 #include "analysis/convergence.h"
 #include "analysis/image_metrics.h"
+#include "objects/fence.h"
+#include "objects/scene_loader.h"
+#include "objects/wheel.h"
 #include "render/corner_refiner.h"
 #include "render/exact_renderer.h"
 #include "render/frame_renderer.h"
 #include "render/progressive_refiner.h"
 #include "sampling/pattern_factory.h"
-#include "objects/scene_loader.h"
 #include "test_support.h"
 
 namespace shutter {
 namespace {
 
-Image render_pattern(const SceneGeometry& geometry, const PatternSpec& spec, int spp,
-                     int width, int height, double angle, std::int64_t frame,
-                     std::uint64_t seed = 1, FrameStats* stats = nullptr) {
+Image render_pattern(const SceneGeometry& geometry, const PatternSpec& spec, int spp, int width,
+                     int height, double angle, std::int64_t frame, std::uint64_t seed = 1,
+                     FrameStats* stats = nullptr) {
   const auto pattern = make_pattern(spec);
   const BoxFilter box;
   return FrameRenderer(geometry, *pattern, box,
-                       {.width = width, .height = height, .samples_per_pixel = spp,
-                        .seed = seed, .shutter = Shutter::from_angle(angle)})
+                       {.width = width,
+                        .height = height,
+                        .samples_per_pixel = spp,
+                        .seed = seed,
+                        .shutter = Shutter::from_angle(angle)})
       .render(frame, stats);
 }
 
@@ -109,13 +112,17 @@ TEST(Stability, RegularTimeSamplingInterferesOnTheWheelAndJitteredStaysQuiet) {
   for (std::int64_t frame : {40, 60}) {
     const Image reference = exact.render(frame);
     for (int spp : {27, 64}) {
-      const double regular = frame_error(
-          render_pattern(wheel.geometry, {.name = "regular"}, spp, w, h, 360, frame), reference).rmse;
+      const double regular =
+          frame_error(render_pattern(wheel.geometry, {.name = "regular"}, spp, w, h, 360, frame),
+                      reference)
+              .rmse;
       for (std::uint64_t seed : {1, 2}) {
-        const double jittered = frame_error(
-            render_pattern(wheel.geometry, {.name = "jittered"}, spp, w, h, 360, frame, seed),
-            reference).rmse;
-        EXPECT_GT(regular, 1.6 * jittered) << "frame " << frame << ", " << spp << " spp, seed " << seed;
+        const double jittered = frame_error(render_pattern(wheel.geometry, {.name = "jittered"},
+                                                           spp, w, h, 360, frame, seed),
+                                            reference)
+                                    .rmse;
+        EXPECT_GT(regular, 1.6 * jittered)
+            << "frame " << frame << ", " << spp << " spp, seed " << seed;
       }
     }
   }
@@ -126,7 +133,8 @@ double variance_over_seeds(const SceneGeometry& geometry, const PatternSpec& spe
                            double angle) {
   constexpr int w = 64, h = 36, seeds = 8;
   std::vector<Image> renders;
-  for (int s = 0; s < seeds; ++s) renders.push_back(render_pattern(geometry, spec, spp, w, h, angle, 40, s));
+  for (int s = 0; s < seeds; ++s)
+    renders.push_back(render_pattern(geometry, spec, spp, w, h, angle, 40, s));
   double total = 0;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -184,8 +192,9 @@ TEST(Stability, PaddedTimeConvergesMoreSlowlyThanJointSpaceTimeOnAMovingEdge) {
 TEST(Stability, PoissonDiskAtAnImpossibleDensityReportsItsShortfallAndStillRenders) {
   Loaded wheel("wagon_wheel");
   FrameStats stats;
-  const Image image = render_pattern(wheel.geometry, {.name = "poisson-disk", .poisson_radius = 1.0},
-                                     256, 32, 18, 360, 40, 1, &stats);
+  const Image image =
+      render_pattern(wheel.geometry, {.name = "poisson-disk", .poisson_radius = 1.0}, 256, 32, 18,
+                     360, 40, 1, &stats);
   EXPECT_EQ(stats.short_pixels, 32u * 18u);  // every pixel placed fewer than it was asked for
   for (int y = 0; y < 18; ++y) {
     for (int x = 0; x < 32; ++x) EXPECT_TRUE(std::isfinite(image.at(x, y).r));
@@ -200,7 +209,8 @@ TEST(Stability, MissedThinPicketsFlickerAndAMinimumLevelStopsIt) {
   Scene scene;
   scene.camera.width = 96;
   scene.camera.height = 8;
-  scene.camera.projection = OrthographicProjection{.center_x = 0.48, .center_y = 0.04, .height = 0.08};
+  scene.camera.projection =
+      OrthographicProjection{.center_x = 0.48, .center_y = 0.04, .height = 0.08};
   scene.background = {0.1f, 0.1f, 0.1f};
   scene.animation = {.fps = 24, .frames = 12};
   Fence fence;

@@ -103,15 +103,7 @@ class FenceCoverage final : public ExactCoverage {
 
   void add(const FilmPixel& pixel, Color& value) const override {
     const Box2& box = pixel.box;
-    // A thread's candidate list, kept from pixel to pixel: no allocation per pixel.
-    thread_local std::vector<int> candidates;
-    candidates.clear();
-    for (int i = 0; i < fence_.pickets; ++i) {
-      if (!reach_[i]) continue;
-      const Box2& b = reach_[i]->box;
-      if (b.x1 <= box.x0 || b.x0 >= box.x1 || b.y1 <= box.y0 || b.y0 >= box.y1) continue;
-      candidates.push_back(i);
-    }
+    const std::vector<int>& candidates = candidates_for(box);
     // Coverage is additive, so each picket is integrated on its own scale (a distant one is
     // narrow but slow) with an even share of the pixel's tolerance.
     double area = 0;
@@ -127,6 +119,14 @@ class FenceCoverage final : public ExactCoverage {
     f_.add(value, fence_.color, area / pixel.area);
   }
 
+  double work(const FilmPixel& pixel) const override {
+    double evaluations = 0;
+    for (int i : candidates_for(pixel.box)) {
+      evaluations += f_.fewest_evaluations(reach_[i]->crossings);
+    }
+    return evaluations;
+  }
+
   FilmFootprint footprint() const override {
     FilmFootprint regions;
     for (const auto& reach : reach_) {
@@ -136,6 +136,20 @@ class FenceCoverage final : public ExactCoverage {
   }
 
  private:
+  // The pickets that can reach the box during the exposure, in a list kept per thread from
+  // pixel to pixel: no allocation per pixel. Valid until the thread's next call.
+  const std::vector<int>& candidates_for(const Box2& box) const {
+    thread_local std::vector<int> candidates;
+    candidates.clear();
+    for (int i = 0; i < fence_.pickets; ++i) {
+      if (!reach_[i]) continue;
+      const Box2& b = reach_[i]->box;
+      if (b.x1 <= box.x0 || b.x0 >= box.x1 || b.y1 <= box.y0 || b.y0 >= box.y1) continue;
+      candidates.push_back(i);
+    }
+    return candidates;
+  }
+
   const Fence& fence_;
   const ExactFrame& f_;
   std::vector<std::optional<PicketReach>> reach_;

@@ -137,16 +137,17 @@ class WheelCoverage final : public ExactCoverage {
   double over_periods(const Spokes& spokes, double crossings) const {
     const double k = periods_->whole, period = periods_->length;
     const double r = std::max(0.0, 1 - k * period);
-    const double head = f_.over_part_of_shutter(spokes, 0, r, crossings, f_.tolerance / (2 * (k + 1)));
-    const double tail = f_.over_part_of_shutter(spokes, r, period, crossings, f_.tolerance / (2 * k));
+    const double head =
+        f_.over_part_of_shutter(spokes, 0, r, crossings, f_.tolerance / (2 * (k + 1)));
+    const double tail =
+        f_.over_part_of_shutter(spokes, r, period, crossings, f_.tolerance / (2 * k));
     return (k + 1) * head + k * tail;
   }
 
   FilmFootprint footprint() const override {
     const Point2 a = f_.film.project({w_.center_x, w_.center_y, 0}, f_.open);
     const Point2 b = f_.film.project({w_.center_x, w_.center_y, 0}, f_.close);
-    const Box2 path{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x),
-                    std::max(a.y, b.y)};
+    const Box2 path{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
     return {{.box = path, .radius = w_.radius * f_.film.pixels_per_unit()}};
   }
 
