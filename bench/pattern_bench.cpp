@@ -14,7 +14,8 @@ namespace {
 using namespace shutter;
 
 void per_pixel(benchmark::State& state, const std::string& name, bool padded) {
-  const auto pattern = make_pattern({.name = name, .dims = 3, .padded = padded});
+  const auto pattern = make_pattern(
+      {.name = name, .dims = 3, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube});
   std::vector<SamplePoint> points(static_cast<std::size_t>(state.range(0)));
   pattern->generate(0, points);  // build any precomputed set outside the timing
   int pixel = 0;
@@ -46,14 +47,22 @@ void design_poisson_disk(benchmark::State& state) {
 const bool registered = [] {
   for (const auto& name : patterns().names()) {
     benchmark::RegisterBenchmark(("per_pixel/" + name).c_str(), per_pixel, name, false)
-        ->Arg(16)->Arg(64)->Arg(256);
+        ->Arg(16)
+        ->Arg(64)
+        ->Arg(256);
   }
   benchmark::RegisterBenchmark("per_pixel/halton+padded", per_pixel, "halton", true)
-      ->Arg(16)->Arg(64)->Arg(256);
+      ->Arg(16)
+      ->Arg(64)
+      ->Arg(256);
   benchmark::RegisterBenchmark("design/best-candidate", design_best_candidate)
-      ->Arg(16)->Arg(64)->Arg(256);
+      ->Arg(16)
+      ->Arg(64)
+      ->Arg(256);
   benchmark::RegisterBenchmark("design/poisson-disk", design_poisson_disk)
-      ->Arg(16)->Arg(64)->Arg(256);
+      ->Arg(16)
+      ->Arg(64)
+      ->Arg(256);
   return true;
 }();
 

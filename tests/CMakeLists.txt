@@ -12,6 +12,9 @@ target_compile_definitions(shutter_tests PRIVATE
   SHUTTER_BINARY="$<TARGET_FILE:shutter>")
 add_dependencies(shutter_tests shutter)
 # NO_PRETTY_VALUES: a parameter without a printer would otherwise put its bytes in the name.
+# The golden cases are read when the tests are listed: a new case relinks, so it is listed.
+set_target_properties(shutter_tests PROPERTIES LINK_DEPENDS
+                      ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases.txt)
 gtest_discover_tests(shutter_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
 
 # A single-node Slurm cluster started by the test itself (tests/slurm/array_test.sh); skipped,

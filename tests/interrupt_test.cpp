@@ -120,12 +120,13 @@ TEST(Interrupt, SigtermRemovesAnUnfinishedVideo) {
   EXPECT_TRUE(files_in(dir.path()).empty()) << "left behind: " << files_in(dir.path()).front();
 }
 
-// A frame that would take minutes (the exact integrator on 1024 thin spokes at 30 rev/s) once
-// made SIGTERM wait for it; the stop now reaches inside the frame.
+// A frame that would take minutes (the exact integrator on 1024 thin spokes speeding up from 30
+// rev/s, which it cannot integrate period by period) once made SIGTERM wait for it; the stop
+// now reaches inside the frame.
 TEST(Interrupt, SigtermStopsWithinAFrameInProgress) {
   testing::TempDir dir;
-  std::ofstream(dir / "slow.toml")
-      << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius = 0.2\nspeed = 30\n";
+  std::ofstream(dir / "slow.toml") << "[[wheel]]\nspokes = 1024\nspoke_width = 0.00098\nhub_radius "
+                                      "= 0.2\nspeed_ramp = [30, 31]\n";
   const pid_t pid =
       start_shutter({"render", dir / "slow.toml", "--integrator", "exact", "--resolution", "64x36",
                      "--shutter-angle", "360", "--frames", "0", "-q", "-o", dir / "slow_%04d.png"});

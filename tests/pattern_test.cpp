@@ -48,8 +48,10 @@ std::vector<Variant> every_variant() {
 
 class EveryPattern : public ::testing::TestWithParam<Variant> {
  protected:
-  std::unique_ptr<Pattern> pattern = make_pattern(
-      {.name = GetParam().name, .dims = GetParam().dims, .padded = GetParam().padded});
+  std::unique_ptr<Pattern> pattern =
+      make_pattern({.name = GetParam().name,
+                    .dims = GetParam().dims,
+                    .space_time = GetParam().padded ? SpaceTime::Padded : SpaceTime::Cube});
 };
 
 TEST_P(EveryPattern, PointsLieInTheUnitCube) {
@@ -121,7 +123,9 @@ std::vector<Variant> variants_where(Predicate keep) {
 
 std::vector<Variant> progressive_variants() {
   return variants_where([](const Variant& variant) {
-    return make_pattern({.name = variant.name, .dims = variant.dims, .padded = variant.padded})
+    return make_pattern({.name = variant.name,
+                         .dims = variant.dims,
+                         .space_time = variant.padded ? SpaceTime::Padded : SpaceTime::Cube})
         ->traits()
         .progressive;
   });
@@ -159,9 +163,8 @@ TEST_P(UniformPattern, PointsPooledOverPixelsAreUniformOverTheCube) {
   std::vector<double> counts(bins, 0.0);
   std::vector<SamplePoint> out(n);
   for (std::size_t pixel = 0; pixel < pixels; ++pixel) {
-    ASSERT_EQ(pattern->generate(pixel_key(3, 1, static_cast<int>(pixel % 64),
-                                          static_cast<int>(pixel / 64)),
-                                out),
+    ASSERT_EQ(pattern->generate(
+                  pixel_key(3, 1, static_cast<int>(pixel % 64), static_cast<int>(pixel / 64)), out),
               n);
     for (const SamplePoint& p : out) {
       const auto bin = [&](double v) { return static_cast<std::size_t>(v * side); };
@@ -177,7 +180,8 @@ INSTANTIATE_TEST_SUITE_P(Patterns, UniformPattern, ::testing::ValuesIn(uniform_v
 
 TEST(PatternTraits, SayWhatEachPatternCanDo) {
   auto traits = [](const std::string& name, bool padded = false) {
-    return make_pattern({.name = name, .padded = padded})->traits();
+    return make_pattern({.name = name, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube})
+        ->traits();
   };
   for (const char* name : {"random", "best-candidate", "halton", "sobol"}) {
     EXPECT_TRUE(traits(name).progressive) << name;
@@ -231,9 +235,9 @@ TEST(Jittered, OnePointPerStratum) {
   for (int dims : {2, 3}) {
     const auto pattern = make_pattern({.name = "jittered", .dims = dims});
     for (std::size_t n : {16u, 27u, 64u, 60u}) {
-      EXPECT_EQ(distinct_cells(points_of(*pattern, n, pixel_key(3, 0, 0, 0)),
-                               balanced_strata(n, dims)),
-                n)
+      EXPECT_EQ(
+          distinct_cells(points_of(*pattern, n, pixel_key(3, 0, 0, 0)), balanced_strata(n, dims)),
+          n)
           << "dims " << dims << " n " << n;
     }
   }
@@ -298,7 +302,7 @@ TEST(Random, IsNotStratified) {
 }
 
 TEST(Padded, TimeIsOneShuffledStratumPerPoint) {
-  const auto pattern = make_pattern({.name = "hammersley", .padded = true});
+  const auto pattern = make_pattern({.name = "hammersley", .space_time = SpaceTime::Padded});
   for (std::size_t n : {16u, 50u}) {
     const auto points = points_of(*pattern, n, pixel_key(6, 0, 3, 3));
     std::set<std::size_t> slabs;
@@ -321,7 +325,8 @@ TEST(PatternFactory, UnknownNamesAndBadParametersAreInputErrors) {
   EXPECT_THROW(make_pattern({.name = "semi-jittered", .jitter_extent = 1.5}), InputError);
   EXPECT_THROW(make_pattern({.name = "poisson-disk", .poisson_radius = 0}), InputError);
   EXPECT_THROW(make_pattern({.name = "best-candidate", .best_candidate_quality = 0}), InputError);
-  EXPECT_THROW(make_pattern({.name = "halton", .dims = 2, .padded = true}), InputError);
+  EXPECT_THROW(make_pattern({.name = "halton", .dims = 2, .space_time = SpaceTime::Padded}),
+               InputError);
 }
 
 }  // namespace

@@ -180,7 +180,7 @@ TEST(Stability, SemiJitterLeavesAStructuredError) {
 TEST(Stability, PaddedTimeConvergesMoreSlowlyThanJointSpaceTimeOnAMovingEdge) {
   for (const char* name : {"jittered", "sobol", "halton"}) {
     const auto joint = make_pattern({.name = name, .dims = 3});
-    const auto padded = make_pattern({.name = name, .dims = 3, .padded = true});
+    const auto padded = make_pattern({.name = name, .dims = 3, .space_time = SpaceTime::Padded});
     const double joint_slope =
         convergence_curve(*joint, TestIntegrand::MovingDisk, 16, 1024, 128).slope;
     const double padded_slope =
@@ -272,7 +272,8 @@ TEST(Stability, NoMethodGivesNaNOrPixelsBeyondWhatItsFilterCanMakeAtLowSampleCou
     const RenderSettings low_spp{.width = 48, .height = 27, .shutter = Shutter::from_angle(360)};
     for (const auto& name : patterns().names()) {
       for (bool padded : {false, true}) {
-        const auto pattern = make_pattern({.name = name, .padded = padded});
+        const auto pattern = make_pattern(
+            {.name = name, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube});
         for (int spp = 1; spp <= 4; ++spp) {
           RenderSettings settings = low_spp;
           settings.samples_per_pixel = spp;

@@ -75,7 +75,7 @@ TEST(WorkLimits, DesignedPatternsRefuseSetsTheyCannotDesignInReasonableTime) {
   spec.best_candidate_quality = 1000;
   EXPECT_EQ(make_pattern(spec)->traits().max_points, 102u);
   spec.name = "poisson-disk";
-  spec.padded = true;  // the padded pattern designs its spatial set, so it keeps the cap
+  spec.space_time = SpaceTime::Padded;  // the padded pattern designs its spatial set, so it keeps the cap
   EXPECT_EQ(make_pattern(spec)->traits().max_points, poisson_disk_max_points);
   spec = PatternSpec{};
   spec.name = "sobol";

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "sampling/pattern.h"
@@ -24,8 +25,13 @@ struct ConvergencePoint {
 
 struct ConvergenceCurve {
   std::vector<ConvergencePoint> points;
-  double slope = 0;  // least-squares slope of log MSE against log n
+  double slope = 0;     // least-squares slope of log MSE against log n
+  double constant = 0;  // and its intercept: MSE ≈ constant · n^slope
 };
+
+// The curve of mse(n) for n = n_min, 2 n_min, ..., n_max, with its least-squares power law.
+ConvergenceCurve fit_curve(std::size_t n_min, std::size_t n_max,
+                           const std::function<double(std::size_t)>& mse);
 
 // MSE of the n-point estimate over `trials` independent pixels for n = n_min, 2 n_min, ...,
 // n_max. Deterministic: the pixels' keys are fixed.

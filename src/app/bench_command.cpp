@@ -58,7 +58,8 @@ Matrix make_matrix(bool full) {
       // initialiser leaves AdaptiveSettings to its defaults.
       BenchMethod method;
       method.label = name + (padded ? "-padded" : "");
-      method.pattern = {.name = name, .dims = 3, .padded = padded};
+      method.pattern = {
+          .name = name, .dims = 3, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube};
       method.spp = method.parameter = spp;
       m.methods.push_back(method);
     }
@@ -113,9 +114,9 @@ void run_matrix(const BenchOptions& o, int threads) {
                     "%.6g,%.6f\n",
                     name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
                     method.integrator.c_str(), method.pattern.name.c_str(),
-                    method.pattern.padded ? 1 : 0, method.parameter, r.samples / pixels, angle,
-                    m.width, m.height, frame_list.size(), threads, r.wall_seconds, r.cpu_seconds,
-                    static_cast<unsigned long long>(r.samples),
+                    method.pattern.space_time == SpaceTime::Padded ? 1 : 0, method.parameter,
+                    r.samples / pixels, angle, m.width, m.height, frame_list.size(), threads,
+                    r.wall_seconds, r.cpu_seconds, static_cast<unsigned long long>(r.samples),
                     r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr,
                     r.flicker, r.warmup_seconds);
       csv << row;

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "analysis/convergence.h"
+#include "analysis/moving_bar.h"
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "app/pattern_options.h"
@@ -20,7 +21,46 @@ struct ConvergenceOptions {
   int trials = 512;
   std::size_t n_min = 16, n_max = 4096;
   std::string csv;
+  std::vector<double> speeds;  // the speed axis: the moving-bar model at each speed
+  double bar_width = MovingBar{}.width;
 };
+
+// The speed axis: for each pattern asked for (one, or every one with --all) in each
+// space-time mode, the moving bar's MSE curve at each speed, its slope and constant.
+void run_speed_axis(const ConvergenceOptions& o) {
+  std::vector<std::string> names{o.pattern.name};
+  if (o.all) names = patterns().names();
+  std::ostringstream csv;
+  csv << "pattern,space_time,speed,slope,constant";
+  for (std::size_t n = o.n_min; n <= o.n_max; n *= 2) csv << ",mse_" << n;
+  csv << "\n";
+  std::printf("%-24s %-8s %8s %8s %12s %12s\n", "pattern", "space", "speed", "slope", "constant",
+              ("mse at " + std::to_string(o.n_max)).c_str());
+  for (const std::string& name : names) {
+    for (const std::string& mode : space_time_modes().names()) {
+      PatternSpec spec = o.pattern;
+      spec.name = name;
+      spec.dims = 3;
+      spec.space_time = space_time_modes().at(mode).mode;
+      const auto pattern = make_pattern(spec);
+      if (o.n_max > pattern->traits().max_points) {
+        std::fprintf(stderr, "shutter: %s: skipped, it designs at most %zu points\n",
+                     pattern->name().c_str(), pattern->traits().max_points);
+        break;
+      }
+      for (const double speed : o.speeds) {
+        const auto curve = moving_bar_curve(*pattern, {.speed = speed, .width = o.bar_width},
+                                            o.n_min, o.n_max, o.trials);
+        std::printf("%-24s %-8s %8g %8.3f %12.4g %12.4g\n", name.c_str(), mode.c_str(), speed,
+                    curve.slope, curve.constant, curve.points.back().mse);
+        csv << name << "," << mode << "," << speed << "," << curve.slope << "," << curve.constant;
+        for (const auto& point : curve.points) csv << "," << point.mse;
+        csv << "\n";
+      }
+    }
+  }
+  if (!o.csv.empty()) write_whole_file(o.csv, csv.str());
+}
 
 // One row per pattern variant and integrand: the fitted slope and the MSE at each n.
 void run_convergence(const ConvergenceOptions& o) {
@@ -31,6 +71,10 @@ void run_convergence(const ConvergenceOptions& o) {
                      ") must be at least twice --n-min (" + std::to_string(o.n_min) +
                      "): a slope needs two sample counts");
   }
+  if (!o.speeds.empty()) {
+    run_speed_axis(o);
+    return;
+  }
   std::vector<PatternSpec> specs;
   if (o.all) {
     for (const auto& name : patterns().names()) {
@@ -40,7 +84,7 @@ void run_convergence(const ConvergenceOptions& o) {
       specs.push_back(s);
       s.dims = 3;
       specs.push_back(s);
-      s.padded = true;
+      s.space_time = SpaceTime::Padded;
       specs.push_back(s);
     }
   } else {
@@ -69,7 +113,8 @@ void run_convergence(const ConvergenceOptions& o) {
     const auto curve = convergence_curve(*pattern, f, o.n_min, n_max, o.trials);
     const std::string label = pattern->name() + " " + (three ? "3D" : "2D");
     std::printf("%-28s %-8s %.3f\n", label.c_str(), three ? "moving" : "static", curve.slope);
-    csv << spec.name << "," << pattern->dimensions() << "," << (spec.padded ? 1 : 0) << ","
+    csv << spec.name << "," << pattern->dimensions() << ","
+        << (spec.space_time == SpaceTime::Padded ? 1 : 0) << ","
         << (three ? "moving_disk" : "static_disk") << "," << curve.slope;
     for (std::size_t n = o.n_min; n <= o.n_max; n *= 2) {
       csv << ",";
@@ -96,6 +141,14 @@ void add_convergence_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--n-max", o->n_max, "Largest n (doubling from --n-min)")
       ->check(whole_number(1, 1 << 20));
   cmd->add_option("--csv", o->csv, "Also write the curves as CSV");
+  cmd->add_option("--speeds", o->speeds,
+                  "Instead, the speed axis: a bar crossing the pixel at each of these speeds "
+                  "(sample-domain widths per shutter), in every --space-time mode")
+      ->delimiter(',')
+      ->check(number_in(0.0, 1024.0));
+  cmd->add_option("--bar-width", o->bar_width, "The speed axis' bar, in sample-domain widths")
+      ->check(number_in(0.01, 100.0))
+      ->capture_default_str();
   cmd->callback([&action, o] { action = [o] { run_convergence(*o); }; });
 }
 

@@ -6,19 +6,38 @@ void add_pattern_options(CLI::App& command, PatternSpec& spec) {
   command.add_option("--pattern", spec.name, "Sampling pattern. " + patterns().help())
       ->check(CLI::IsMember(patterns().names()))
       ->capture_default_str();
-  command.add_flag("--padded", spec.padded,
-                   "3D from the 2D pattern plus shuffled stratified time, instead of joint 3D");
-  command.add_option("--jitter-extent", spec.jitter_extent,
-                     "semi-jittered: jitter as a fraction of the stratum, in (0, 1)")
+  // The commands sample the way the bench finds best; the library makes what it is asked.
+  spec.space_time = SpaceTime::Motion;
+  auto* space_time =
+      command
+          .add_option_function<std::string>(
+              "--space-time",
+              [&spec](const std::string& name) {
+                spec.space_time = space_time_modes().at(name).mode;
+              },
+              "How 3D points spread over space and shutter time. " + space_time_modes().help())
+          ->check(CLI::IsMember(space_time_modes().names()))
+          ->default_str("motion");
+  command
+      .add_flag_callback(
+          "--padded", [&spec] { spec.space_time = SpaceTime::Padded; },
+          "The same as --space-time padded")
+      ->excludes(space_time);
+  command
+      .add_option("--jitter-extent", spec.jitter_extent,
+                  "semi-jittered: jitter as a fraction of the stratum, in (0, 1)")
       ->capture_default_str();
-  command.add_option("--poisson-radius", spec.poisson_radius,
-                     "poisson-disk: minimum distance relative to the densest packing, in (0, 1]")
+  command
+      .add_option("--poisson-radius", spec.poisson_radius,
+                  "poisson-disk: minimum distance relative to the densest packing, in (0, 1]")
       ->capture_default_str();
-  command.add_option("--poisson-time-scale", spec.poisson_time_scale,
-                     "poisson-disk: weight of time in 3D distances")
+  command
+      .add_option("--poisson-time-scale", spec.poisson_time_scale,
+                  "poisson-disk: weight of time in 3D distances")
       ->capture_default_str();
-  command.add_option("--quality", spec.best_candidate_quality,
-                     "best-candidate: candidates per accepted point, Mitchell's q")
+  command
+      .add_option("--quality", spec.best_candidate_quality,
+                  "best-candidate: candidates per accepted point, Mitchell's q")
       ->capture_default_str();
 }
 

@@ -4,6 +4,7 @@
 
 #include "render/exact_frame.h"
 #include "render/scene_geometry.h"
+#include "scene/camera.h"
 #include "scene/scene_limits.h"
 #include "scene/toml_reader.h"
 
@@ -71,6 +72,18 @@ std::unique_ptr<ObjectGeometry> Checkerboard::build(GeometryBuilder& builder,
                               .hits = std::make_shared<CheckerHits>(*this, builder.origin()),
                               .varies = true}));
   return nullptr;
+}
+
+// The board stands still: only the camera moves it across the film.
+std::optional<FilmMotion> Checkerboard::film_motion(const Camera& film, Point2 at, double,
+                                                    double open, double close, double) const {
+  const auto p = film.on_plane(at, open, {0, elevation, 0}, {0, 1, 0});
+  if (!p || (extent > 0 && (std::abs(p->x) > extent || std::abs(p->z) > extent))) {
+    return std::nullopt;
+  }
+  const auto still = film.film_shift(*p, open, *p, close);
+  if (!still) return std::nullopt;
+  return film_motion_of(*still);
 }
 
 std::unique_ptr<ExactCoverage> Checkerboard::exact(const ExactFrame&) const {

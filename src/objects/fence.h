@@ -26,6 +26,8 @@ struct Fence final : SceneObject {
   std::string_view kind() const override { return "fence"; }
   std::unique_ptr<ObjectGeometry> build(GeometryBuilder& builder,
                                         const std::string& label) const override;
+  std::optional<FilmMotion> film_motion(const Camera& film, Point2 at, double reach, double open,
+                                        double close, double duration) const override;
   std::string exact_unsupported(const CameraDesc&) const override { return ""; }
   std::unique_ptr<ExactCoverage> exact(const ExactFrame& frame) const override;
 };

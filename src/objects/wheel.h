@@ -46,6 +46,8 @@ struct Wheel final : SceneObject {
   std::string_view kind() const override { return "wheel"; }
   std::unique_ptr<ObjectGeometry> build(GeometryBuilder& builder,
                                         const std::string& label) const override;
+  std::optional<FilmMotion> film_motion(const Camera& film, Point2 at, double reach, double open,
+                                        double close, double duration) const override;
   std::string exact_unsupported(const CameraDesc& camera) const override;
   std::unique_ptr<ExactCoverage> exact(const ExactFrame& frame) const override;
 };

@@ -1,5 +1,6 @@
 #include "render/frame_renderer.h"
 
+#include <optional>
 #include <vector>
 
 #include "core/hash.h"
@@ -22,7 +23,8 @@ FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& patte
       pattern_(pattern),
       filter_(filter),
       settings_(settings),
-      camera_(geometry.scene().camera, settings.width, settings.height) {
+      camera_(geometry.scene().camera, settings.width, settings.height),
+      shapes_to_motion_(pattern.traits().shapes_to_motion && !settings.shutter.instantaneous()) {
   check_point_count(pattern, static_cast<std::size_t>(settings.samples_per_pixel), "--spp");
 }
 
@@ -30,6 +32,9 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
   const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter);
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
+  std::optional<PixelMotionField> motion;
+  if (shapes_to_motion_)
+    motion.emplace(geometry_.scene(), camera_, traced.interval(), filter_.radius());
   Image image(settings_.width, settings_.height);
   for_each_tile(TileGrid(settings_.width, settings_.height), meter,
                 [&](const TileRect& tile, TileCounters& counters) {
@@ -39,7 +44,8 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
                   if (points.size() < packet_size * spp) points.resize(packet_size * spp);
                   for (int by = tile.y0; by < tile.y1; by += packet_side) {
                     for (int bx = tile.x0; bx < tile.x1; bx += packet_side) {
-                      render_packet(traced, frame, bx, by, points.data(), image, counters);
+                      render_packet(traced, motion ? &*motion : nullptr, frame, bx, by,
+                                    points.data(), image, counters);
                     }
                   }
                 });
@@ -47,9 +53,9 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   return image;
 }
 
-void FrameRenderer::render_packet(const TracedFrame& traced, std::int64_t frame, int bx, int by,
-                                  SamplePoint* lane_points, Image& image,
-                                  TileCounters& counters) const {
+void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionField* motion,
+                                  std::int64_t frame, int bx, int by, SamplePoint* lane_points,
+                                  Image& image, TileCounters& counters) const {
   const int width = settings_.width, height = settings_.height;
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
   const double support = 2.0 * filter_.radius();
@@ -69,7 +75,15 @@ void FrameRenderer::render_packet(const TracedFrame& traced, std::int64_t frame,
   }
   // Lanes off the image get points too (the pattern is asked for the whole packet at once),
   // but none are traced.
-  pattern_.generate_pixels(keys, {lane_points, packet_size * spp}, placed);
+  if (motion) {
+    PixelMotion motions[packet_size];
+    for (int lane = 0; lane < packet_size; ++lane) {
+      motions[lane] = motion->at(bx + lane % packet_side, by + lane / packet_side);
+    }
+    pattern_.generate_moving_pixels(keys, motions, {lane_points, packet_size * spp}, placed);
+  } else {
+    pattern_.generate_pixels(keys, {lane_points, packet_size * spp}, placed);
+  }
   for (int lane = 0; lane < packet_size; ++lane) {
     const int px = bx + lane % packet_side, py = by + lane / packet_side;
     if (px >= width || py >= height) {

@@ -6,6 +6,7 @@
 #include "filter/pixel_filter.h"
 #include "filter/shutter.h"
 #include "render/frame_integrator.h"
+#include "render/pixel_motion_field.h"
 #include "render/scene_geometry.h"
 #include "render/traced_frame.h"
 #include "sampling/pattern.h"
@@ -38,14 +39,16 @@ class FrameRenderer final : public FrameIntegrator {
  private:
   // One 4x4 block of pixels from (bx, by): its points, traced as one packet per sample index,
   // filtered into the image.
-  void render_packet(const TracedFrame& traced, std::int64_t frame, int bx, int by,
-                     SamplePoint* lane_points, Image& image, TileCounters& counters) const;
+  void render_packet(const TracedFrame& traced, const PixelMotionField* motion, std::int64_t frame,
+                     int bx, int by, SamplePoint* lane_points, Image& image,
+                     TileCounters& counters) const;
 
   const SceneGeometry& geometry_;
   const Pattern& pattern_;
   const PixelFilter& filter_;
   RenderSettings settings_;
   Camera camera_;
+  bool shapes_to_motion_;  // whether each pixel's points follow its motion (--space-time motion)
 };
 
 }  // namespace shutter

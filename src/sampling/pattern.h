@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 
+#include "sampling/pixel_motion.h"
 #include "sampling/sample_point.h"
 
 namespace shutter {
@@ -18,6 +19,7 @@ struct PatternTraits {
   bool progressive = false;  // every prefix of a set is itself a well-spread set
   bool needs_count = false;  // the set depends on n (asking for more points changes all of them)
   bool can_fail = false;     // may place fewer points than asked for
+  bool shapes_to_motion = false;  // generate_moving() shapes its strata to the speed
   // The most points it designs a set of in a few seconds; asking for more is an input error
   // (pattern_factory.h check_point_count) rather than a wait of minutes.
   std::size_t max_points = max_pattern_points;
@@ -50,6 +52,24 @@ class Pattern {
     for (std::size_t p = 0; p < keys.size(); ++p) {
       placed[p] = generate(keys[p], out.subspan(p * n, n));
     }
+  }
+
+  // The points of a pixel whose content moves as `motion` says (sampling/space_time.h), from a
+  // pattern that shapes its strata to it (PatternTraits::shapes_to_motion); the others give
+  // generate()'s points.
+  virtual std::size_t generate_moving(std::uint64_t key, const PixelMotion& /*motion*/,
+                                      std::span<SamplePoint> out) const {
+    return generate(key, out);
+  }
+
+  // generate_pixels() for pixels whose content moves as `motions` says: what the renderer
+  // asks of a pattern made with --space-time motion (sampling/motion_shaped_pattern.h). Other
+  // patterns spread their points the one way they were made to.
+  virtual void generate_moving_pixels(std::span<const std::uint64_t> keys,
+                                      std::span<const PixelMotion> /*motions*/,
+                                      std::span<SamplePoint> out,
+                                      std::span<std::size_t> placed) const {
+    generate_pixels(keys, out, placed);
   }
 };
 

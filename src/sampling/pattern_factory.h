@@ -6,14 +6,18 @@
 #include <vector>
 
 #include "core/named_table.h"
+#include "sampling/motion_shaped_pattern.h"
 #include "sampling/pattern.h"
+#include "sampling/space_time.h"
 
 namespace shutter {
 
 struct PatternSpec {
   std::string name = "jittered";
   int dims = 3;
-  bool padded = false;              // 3D as a 2D pattern plus shuffled stratified time
+  // How a 3D pattern spreads points over space and time. The library makes the pattern as
+  // designed (cube); the commands default to motion.
+  SpaceTime space_time = SpaceTime::Cube;
   bool randomized = true;           // per-pixel decorrelation; off shows a construction's raw set
   double jitter_extent = 0.5;       // semi-jittered: jitter as a fraction of the stratum
   double poisson_radius = 0.7;      // Poisson disk: d relative to the densest packing's 2·r_max
@@ -27,6 +31,11 @@ struct PatternEntry {
   std::string name;
   std::string help;
   std::function<std::unique_ptr<Pattern>(const PatternSpec&, int dims)> make;
+  // --space-time motion, for a pattern that does not shape its own strata: the speeds
+  // (sample-domain widths per shutter) at which a pixel moving at one speed gets the joint
+  // points rather than the padded ones, where the moving-bar model finds joint ahead at 64
+  // points (docs/sampling.md, Space and time together).
+  SpeedBand joint_speeds;
 };
 
 // Every pattern make_pattern() knows, in the order help text lists them: --pattern.

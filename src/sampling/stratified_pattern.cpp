@@ -8,6 +8,7 @@
 #include "sampling/draw_fields.h"
 #include "sampling/point_lanes.h"
 #include "sampling/slab_coordinates.h"
+#include "sampling/space_time.h"
 #include "sampling/strata.h"
 
 namespace shutter {
@@ -25,9 +26,8 @@ constexpr int unit_bits = 22;
 // each cell's x starts, then its y starts, then (3D) its t starts.
 template <int dims>
 SHUTTER_VECTOR_CLONES void place_in_cells(const std::uint64_t* starts, const std::uint64_t* draws,
-                                          std::uint64_t span, const Strata& s,
-                                          std::size_t count, std::size_t pixels,
-                                          SamplePoint* out) {
+                                          std::uint64_t span, const Strata& s, std::size_t count,
+                                          std::size_t pixels, SamplePoint* out) {
   const double sx = slab_scale(s.nx, unit_bits), sy = slab_scale(s.ny, unit_bits),
                st = slab_scale(s.nt, unit_bits);
   const std::uint64_t *x_starts = starts, *y_starts = starts + count,
@@ -40,8 +40,7 @@ SHUTTER_VECTOR_CLONES void place_in_cells(const std::uint64_t* starts, const std
       const EightWords py = load_eight(y_starts + i) + ((eight_fields(d, 1) * span) >> 20);
       EightDoubles t = {};
       if constexpr (dims == 3) {
-        t = eight_coordinates(load_eight(t_starts + i) + ((eight_fields(d, 2) * span) >> 20),
-                              st);
+        t = eight_coordinates(load_eight(t_starts + i) + ((eight_fields(d, 2) * span) >> 20), st);
       }
       store_eight(eight_coordinates(px, sx), eight_coordinates(py, sy), t, out + i);
     }
@@ -49,34 +48,70 @@ SHUTTER_VECTOR_CLONES void place_in_cells(const std::uint64_t* starts, const std
       const std::uint64_t d = draws[i];
       out[i].x = slab_coordinate(x_starts[i] + ((field(d, 0) * span) >> 20), sx);
       out[i].y = slab_coordinate(y_starts[i] + ((field(d, 1) * span) >> 20), sy);
-      out[i].t =
-          dims == 3 ? slab_coordinate(t_starts[i] + ((field(d, 2) * span) >> 20), st) : 0;
+      out[i].t = dims == 3 ? slab_coordinate(t_starts[i] + ((field(d, 2) * span) >> 20), st) : 0;
     }
   }
+}
+
+// Cell i's jitter starts, cells in x fastest, then y, then t: every x, then every y, then t.
+std::vector<std::uint64_t> cell_starts(const Strata& s, int dims, std::uint64_t span) {
+  const std::size_t n = s.count();
+  const std::uint64_t offset = (std::uint64_t{1} << 21) - span;
+  std::vector<std::uint64_t> starts(static_cast<std::size_t>(dims) * n);
+  std::size_t i = 0;
+  for (std::uint64_t it = 0; it < s.nt; ++it) {
+    for (std::uint64_t iy = 0; iy < s.ny; ++iy) {
+      for (std::uint64_t ix = 0; ix < s.nx; ++ix, ++i) {
+        starts[i] = (ix << unit_bits) + offset;
+        starts[n + i] = (iy << unit_bits) + offset;
+        if (dims == 3) starts[2 * n + i] = (it << unit_bits) + offset;
+      }
+    }
+  }
+  return starts;
+}
+
+// One draw per point, its fields the places within the cell; the regular lattice draws none.
+// Per thread, so that no call allocates once the thread has seen the size.
+const std::uint64_t* draws_for(std::span<const std::uint64_t> keys, std::size_t n,
+                               std::uint64_t span) {
+  thread_local std::vector<std::uint64_t> draws;
+  draws.resize(keys.size() * n);
+  if (span > 0) {
+    SplitMix64::fill_each(keys, n, draws.data());
+  } else {
+    std::fill(draws.begin(), draws.end(), 0);
+  }
+  return draws.data();
 }
 
 }  // namespace
 
 StratifiedPattern::StratifiedPattern(std::string name, int dims, double extent)
-    : BasicPattern(std::move(name), dims, {.needs_count = true}),
+    : BasicPattern(std::move(name), dims, {.needs_count = true, .shapes_to_motion = dims == 3}),
       span_(static_cast<std::uint64_t>(std::llround(extent * 0x1.0p21))),
       starts_(1, [this](std::size_t n, std::uint64_t) {
-        // Cell i's jitter starts (cells in x fastest, then y, then t): x, then y, then t.
-        const Strata s = balanced_strata(n, dims_);
-        const std::uint64_t offset = (std::uint64_t{1} << 21) - span_;
-        std::vector<std::uint64_t> starts(static_cast<std::size_t>(dims_) * n);
-        std::size_t i = 0;
-        for (std::uint64_t it = 0; it < s.nt; ++it) {
-          for (std::uint64_t iy = 0; iy < s.ny; ++iy) {
-            for (std::uint64_t ix = 0; ix < s.nx; ++ix, ++i) {
-              starts[i] = (ix << unit_bits) + offset;
-              starts[n + i] = (iy << unit_bits) + offset;
-              if (dims_ == 3) starts[2 * n + i] = (it << unit_bits) + offset;
-            }
-          }
-        }
-        return starts;
+        return cell_starts(balanced_strata(n, dims_), dims_, span_);
       }) {}
+
+std::size_t StratifiedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,
+                                               std::span<SamplePoint> out) const {
+  if (dims_ != 3) return generate(key, out);
+  const std::size_t n = out.size();
+  const Strata s = motion_strata(n, motion);
+  // Neighbouring pixels mostly move alike: the last strata's starts are kept per thread.
+  thread_local Strata last{};
+  thread_local std::uint64_t last_span = 0;
+  thread_local std::vector<std::uint64_t> starts;
+  if (s.nx != last.nx || s.ny != last.ny || s.nt != last.nt || span_ != last_span ||
+      starts.size() != 3 * n) {
+    starts = cell_starts(s, 3, span_);
+    last = s;
+    last_span = span_;
+  }
+  place_in_cells<3>(starts.data(), draws_for({&key, 1}, n, span_), span_, s, n, 1, out.data());
+  return n;
+}
 
 std::size_t StratifiedPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
   std::size_t placed;
@@ -89,20 +124,13 @@ void StratifiedPattern::generate_pixels(std::span<const std::uint64_t> keys,
                                         std::span<std::size_t> placed) const {
   if (keys.empty()) return;
   const std::size_t n = out.size() / keys.size();
-  // One draw per point, its fields the places within the cell; the regular lattice draws none.
-  thread_local std::vector<std::uint64_t> draws;  // no allocation per call
-  draws.resize(out.size());
-  if (span_ > 0) {
-    SplitMix64::fill_each(keys, n, draws.data());
-  } else {
-    std::fill(draws.begin(), draws.end(), 0);
-  }
+  const std::uint64_t* const draws = draws_for(keys, n, span_);
   const std::uint64_t* const starts = starts_.get(n).front().data();
   const Strata s = balanced_strata(n, dims_);
   if (dims_ == 3) {
-    place_in_cells<3>(starts, draws.data(), span_, s, n, keys.size(), out.data());
+    place_in_cells<3>(starts, draws, span_, s, n, keys.size(), out.data());
   } else {
-    place_in_cells<2>(starts, draws.data(), span_, s, n, keys.size(), out.data());
+    place_in_cells<2>(starts, draws, span_, s, n, keys.size(), out.data());
   }
   std::fill(placed.begin(), placed.end(), n);
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "core/point2.h"
 #include "core/vec3.h"
 #include "scene/scene.h"
@@ -27,6 +29,13 @@ class Camera {
         origin_at_corner_ + origin_per_x_ * film_x + origin_per_y_ * film_y + ray_velocity_ * time,
         direction_at_corner_ + direction_per_x_ * film_x + direction_per_y_ * film_y};
   }
+
+  // Where the ray through film position `at` at `time` meets the plane through `point` with
+  // normal `normal`; nullopt when it runs parallel to it or meets it behind the ray's start.
+  std::optional<Vec3> on_plane(Point2 at, double time, const Vec3& point, const Vec3& normal) const;
+  // How far, in pixels, a world point moving from p0 at t0 to p1 at t1 shifts on the film;
+  // nullopt for a pinhole camera when either end lies behind the pinhole.
+  std::optional<Point2> film_shift(const Vec3& p0, double t0, const Vec3& p1, double t1) const;
 
   bool orthographic() const { return orthographic_; }
   // How fast the image moves with the camera, in world units per second: the orthographic

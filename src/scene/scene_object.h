@@ -1,12 +1,30 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "core/point2.h"
+
 namespace shutter {
 
+// How far, in pixels, the parts of an object seen near a film point move across the film
+// during one exposure: the slowest and the fastest of them, and the fastest one's shift.
+struct FilmMotion {
+  double slowest = 0, fastest = 0;
+  Point2 shift{0, 0};
+};
+
+// The motion of parts that all shift by `shift` on the film.
+inline FilmMotion film_motion_of(Point2 shift) {
+  const double distance = std::hypot(shift.x, shift.y);
+  return {distance, distance, shift};
+}
+
+class Camera;
 struct CameraDesc;
 class GeometryBuilder;
 class ObjectGeometry;
@@ -29,6 +47,13 @@ class SceneObject {
   // ("wheel[0]"); what it returns adds the object's motion to each frame's scene.
   virtual std::unique_ptr<ObjectGeometry> build(GeometryBuilder& builder,
                                                 const std::string& label) const = 0;
+
+  // How far its parts that can lie within `reach` pixels of film point `at` move across the
+  // film during [open, close] (seconds) of an animation `duration` long, in closed form; nullopt
+  // where none of it can be there. What --space-time motion shapes each pixel's strata to.
+  virtual std::optional<FilmMotion> film_motion(const Camera& film, Point2 at, double reach,
+                                                double open, double close,
+                                                double duration) const = 0;
 
   // Why the exact integrator cannot integrate it as seen by this camera, or "" when it can.
   virtual std::string exact_unsupported(const CameraDesc& camera) const = 0;

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "analysis/convergence.h"
+#include "sampling/pattern.h"
+
+namespace shutter {
+
+// A model of one pixel whose content moves, for the speed axis of `shutter convergence`: a
+// bar `width` sample-domain widths wide crossing the domain at `speed` widths per shutter
+// interval, perpendicular to its edges (a spoke in front of its wheel's centre, a picket).
+// Each trial draws the bar's angle and where it starts, so that an estimate's error is
+// averaged over what a pixel can see; its exact value is a 1D integral.
+struct MovingBar {
+  double speed = 0;
+  double width = 2;
+};
+
+// One trial's bar, drawn from `key`, and its exact value over the unit cube.
+struct BarTrial {
+  double cos_angle, sin_angle;  // the edges' normal
+  double start;                 // where along the normal the bar's near edge starts
+  double exact;
+};
+BarTrial draw_bar(const MovingBar& bar, std::uint64_t key);
+// How the bar moves, as the renderer would tell a pattern (Pattern::generate_moving_pixels).
+PixelMotion bar_motion(const MovingBar& bar, const BarTrial& trial);
+// 1 where the sample sees the bar, else 0.
+double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint& p);
+
+// The MSE of the n-point estimate over `trials` pixels, each the pattern's points for a pixel
+// moving at the bar's speed (Pattern::generate_moving_pixels), for n = n_min, 2 n_min, ...,
+// n_max, with its fitted slope. Deterministic: the trials' keys are fixed.
+ConvergenceCurve moving_bar_curve(const Pattern& pattern, const MovingBar& bar, std::size_t n_min,
+                                  std::size_t n_max, int trials);
+
+}  // namespace shutter

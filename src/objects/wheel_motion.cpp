@@ -1,0 +1,39 @@
+// How far the wheel's parts move across the film near a film point during one exposure: the
+// hub and rim only as the camera moves them, the spokes also along their circle.
+#include <cmath>
+
+#include "objects/wheel.h"
+#include "scene/camera.h"
+
+namespace shutter {
+
+std::optional<FilmMotion> Wheel::film_motion(const Camera& film, Point2 at, double reach,
+                                             double open, double close, double duration) const {
+  const auto p = film.on_plane(at, open, {center_x, center_y, 0}, {0, 0, 1});
+  if (!p) return std::nullopt;
+  const double dx = p->x - center_x, dy = p->y - center_y, rho = std::hypot(dx, dy);
+  // Pixels per world unit here, along the circle: the film length of a short step along it.
+  constexpr double step = 1e-3;
+  const Vec3 tangent = rho > 0 ? Vec3{-dy / rho, dx / rho, 0} : Vec3{1, 0, 0};
+  const auto along = film.film_shift(*p, open, *p + tangent * step, open);
+  if (!along || (along->x == 0 && along->y == 0)) return std::nullopt;
+  const double r = reach * step / std::hypot(along->x, along->y);
+  if (rho > radius + r) return std::nullopt;
+  const auto camera = film.film_shift(*p, open, *p, close);
+  if (!camera) return std::nullopt;
+  const FilmMotion still = film_motion_of(*camera);
+  const bool spokes = rho + r > hub_radius && rho - r < rim_inner_radius();
+  const bool still_parts = rho - r < hub_radius || rho + r > rim_inner_radius();
+  if (!spokes) return still;
+  // The arc a spoke point sweeps, laid along the circle's tangent, after the camera's shift:
+  // through a turn or more the chord would say nothing about how far the spokes sweep.
+  const double arc = std::abs(angle_at(close, duration) - angle_at(open, duration)) * rho;
+  const auto spun = film.film_shift(*p, open, *p + tangent * arc, close);
+  if (!spun) return std::nullopt;
+  const FilmMotion moving = film_motion_of(*spun);
+  if (!still_parts) return moving;
+  if (still.fastest > moving.fastest) return FilmMotion{moving.fastest, still.fastest, still.shift};
+  return FilmMotion{still.fastest, moving.fastest, moving.shift};
+}
+
+}  // namespace shutter

@@ -1,0 +1,39 @@
+#include "render/pixel_motion_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace shutter {
+
+PixelMotionField::PixelMotionField(const Scene& scene, const Camera& film,
+                                   const Shutter::Interval& interval, double filter_radius)
+    : scene_(scene), film_(film), interval_(interval), filter_radius_(filter_radius) {}
+
+PixelMotion PixelMotionField::at(int px, int py) const {
+  double slowest = std::numeric_limits<double>::infinity(), fastest = 0;
+  Point2 shift{0, 0};
+  for (const auto& object : scene_.objects) {
+    // Anything within the filter's square: out to its corners.
+    const auto motion =
+        object->film_motion(film_, {px + 0.5, py + 0.5}, filter_radius_ * std::numbers::sqrt2,
+                            interval_.open, interval_.close, scene_.duration());
+    if (!motion) continue;
+    slowest = std::min(slowest, motion->slowest);
+    if (motion->fastest > fastest) {
+      fastest = motion->fastest;
+      shift = motion->shift;
+    }
+  }
+  if (fastest == 0) return {};
+  // In widths of the sample domain, the filter's support.
+  const double support = 2 * filter_radius_;
+  const double length = std::hypot(shift.x, shift.y);
+  return {.slowest = slowest / support,
+          .fastest = fastest / support,
+          .heading_x = std::abs(shift.x) / length,
+          .heading_y = std::abs(shift.y) / length};
+}
+
+}  // namespace shutter

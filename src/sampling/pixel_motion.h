@@ -1,0 +1,20 @@
+#pragma once
+
+namespace shutter {
+
+// How far a pixel's content moves during the shutter, in widths of the pixel's sample domain
+// (its filter support): the slowest and the fastest of the parts that can be in it. Both 0
+// where nothing moves; far apart where a still edge and a moving one share the pixel (a spoke
+// passing the rim). What space-time sampling shapes its strata to (sampling/space_time.h).
+struct PixelMotion {
+  double slowest = 0, fastest = 0;
+  // |cos| and |sin| of the fastest part's direction on the film: how its edges, taken as
+  // across its motion (a spoke's sides, a picket's), cut strata in x and in y. Their mean
+  // over all directions, 2/π each, where it is not known.
+  double heading_x = 0.6366197723675814, heading_y = 0.6366197723675814;
+  bool still() const { return fastest == 0; }
+  // Parts moving at speeds this far apart want different strata: no one shape fits both.
+  bool mixed() const { return slowest < 0.5 * fastest; }  // false for a still pixel
+};
+
+}  // namespace shutter
