@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The best method at each time budget per frame, from a `shutter bench` CSV: docs/performance.md's
 # table. Per scene and budget: the run with the lowest RMSE among those within the budget, the
-# runs within 5% of it, and how much higher the RMSE of the best run is that is neither joint-3D
-# stratified (jittered, semi-jittered, n-rooks, multi-jittered or a low-discrepancy set, not
-# padded) nor adaptive.
+# runs within 5% of it, and how much higher the RMSE of the best run is that is neither a
+# stratified pattern sampling space and time together (jittered, semi-jittered, n-rooks,
+# multi-jittered or a low-discrepancy set, as cubes or shaped to motion, not padded) nor
+# adaptive.
 # Usage: scripts/bench_winners.sh [docs/bench/bench-full.csv]
 set -euo pipefail
 csv=${1:-docs/bench/bench-full.csv}
@@ -17,7 +18,7 @@ awk -F, -v stratified="$stratified" '
     rmse[n] = $col["rmse"] + 0
     per_frame[n] = $col["wall_seconds"] / $col["frames"]
     p = $col["pattern"]
-    qualifies[n] = $col["integrator"] == "adaptive" || ($col["padded"] == 0 && p ~ stratified)
+    qualifies[n] = $col["integrator"] == "adaptive" || ($col["space_time"] != "padded" && p ~ stratified)
     if (!(scene[n] in seen)) { seen[scene[n]] = 1; scenes[++scene_count] = scene[n] }
   }
   END {

@@ -7,24 +7,25 @@ set logscale xy
 set grid
 set key outside right top noenhanced
 set termoption noenhanced
-# One colour per method, the same in every chart: a pattern's padded variant shares its colour
-# with an open marker and a dotted line; the adaptive refiners have colours no pattern has, and
-# dashes.
+# One colour per method, the same in every chart: a pattern's space-time cube and padded
+# variants share its colour, with open markers and dashed and dotted lines; the adaptive
+# refiners have colours no pattern has, and dashes.
 names = "regular random jittered semi-jittered n-rooks multi-jittered poisson-disk " . \
   "best-candidate hammersley halton larcher-pillichshammer sobol adaptive-corners " . \
   "adaptive-progressive-sobol adaptive-progressive-sobol-from-1 adaptive-progressive-sobol-from-2"
 colours = "#7f7f7f #bcbd22 #1f77b4 #aec7e8 #8c564b #e377c2 #9467bd #ff7f0e #2ca02c #17becf " . \
   "#c49c94 #000080 #d62728 #000000 #555555 #aaaaaa"
 padded(m) = strstrt(m, "-padded") > 0
-base(m) = padded(m) ? m[1:strstrt(m, "-padded") - 1] : m
+cube(m) = strstrt(m, "-cube") > 0
+base(m) = padded(m) ? m[1:strstrt(m, "-padded") - 1] : (cube(m) ? m[1:strstrt(m, "-cube") - 1] : m)
 index_of(m) = sum [i = 1:words(names)] (word(names, i) eq base(m) ? i : 0)
 colour(m) = index_of(m) > 0 ? word(colours, index_of(m)) : "#000000"
-dashes(m) = padded(m) ? 3 : (strstrt(m, "adaptive") > 0 ? 2 : 1)
-marker(m) = padded(m) ? 6 : 7
-if (term eq "svg") { set terminal svg size 1500,1400 dynamic font "DejaVu Sans,11"; ext = ".svg" } \
-else { set terminal pngcairo size 1500,1400 font "DejaVu Sans,11"; ext = ".png" }
+dashes(m) = padded(m) ? 3 : (cube(m) ? 4 : (strstrt(m, "adaptive") > 0 ? 2 : 1))
+marker(m) = padded(m) ? 6 : (cube(m) ? 4 : 7)
+if (term eq "svg") { set terminal svg size 1500,1850 dynamic font "DejaVu Sans,11"; ext = ".svg" } \
+else { set terminal pngcairo size 1500,1850 font "DejaVu Sans,11"; ext = ".png" }
 
-scenes = "wagon_wheel picket_fence checkerboard"
+scenes = "wagon_wheel slow_wheel picket_fence checkerboard"
 methods = system("tail -n +2 ".csv." | cut -d, -f3 | awk '!seen[$0]++' | tr '\n' ' '")
 # Column numbers of the CSV.
 c_scene = 1; c_method = 3; c_spp = 8; c_angle = 9; c_frames = 12; c_wall = 14; c_rmse = 18
@@ -41,7 +42,7 @@ slope(s, m) = real(system(sprintf( \
 # docs/performance.md's table are too close to read off the full range.
 do for [chart in "seconds budget samples flicker"] {
   set output out."_".chart.ext
-  set multiplot layout 3,1 title (chart eq "flicker" ? \
+  set multiplot layout 4,1 title (chart eq "flicker" ? \
     "Flicker (frame-to-frame error change) against seconds per frame" : \
     (chart eq "budget" ? "RMSE against the reference at small budgets (2-30 ms a frame)" : \
     "RMSE against the reference, by ".(chart eq "samples" ? "samples per pixel" : "seconds per frame"))) \

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "analysis/image_metrics.h"
-#include "analysis/moving_bar.h"
 #include "core/hash.h"
 #include "objects/scene_loader.h"
 #include "objects/wheel.h"
@@ -18,6 +17,7 @@
 #include "render/frame_renderer.h"
 #include "render/pixel_motion_field.h"
 #include "sampling/motion_shaped_pattern.h"
+#include "sampling/moving_bar.h"
 #include "sampling/pattern_factory.h"
 #include "test_support.h"
 
@@ -102,7 +102,7 @@ TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
 TEST(SpaceTime, ShapedStrataBeatCubesAndPaddingWhereTheModelPredicts) {
   auto mse = [](SpaceTime mode, double speed) {
     const auto pattern = make_pattern({.name = "jittered", .space_time = mode});
-    return moving_bar_curve(*pattern, {.speed = speed}, 64, 64, 3000).points[0].mse;
+    return moving_bar_mse(*pattern, {.speed = speed}, 64, 3000);
   };
   for (double speed : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 49.0}) {
     const double shaped = mse(SpaceTime::Motion, speed);

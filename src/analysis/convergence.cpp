@@ -58,4 +58,10 @@ ConvergenceCurve convergence_curve(const Pattern& pattern, TestIntegrand f, std:
   });
 }
 
+ConvergenceCurve moving_bar_curve(const Pattern& pattern, const MovingBar& bar, std::size_t n_min,
+                                  std::size_t n_max, int trials) {
+  return fit_curve(n_min, n_max,
+                   [&](std::size_t n) { return moving_bar_mse(pattern, bar, n, trials); });
+}
+
 }  // namespace shutter

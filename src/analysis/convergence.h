@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "sampling/moving_bar.h"
 #include "sampling/pattern.h"
 
 namespace shutter {
@@ -32,6 +33,10 @@ struct ConvergenceCurve {
 // The curve of mse(n) for n = n_min, 2 n_min, ..., n_max, with its least-squares power law.
 ConvergenceCurve fit_curve(std::size_t n_min, std::size_t n_max,
                            const std::function<double(std::size_t)>& mse);
+
+// The moving bar's MSE curve (sampling/moving_bar.h) for n = n_min, 2 n_min, ..., n_max.
+ConvergenceCurve moving_bar_curve(const Pattern& pattern, const MovingBar& bar, std::size_t n_min,
+                                  std::size_t n_max, int trials);
 
 // MSE of the n-point estimate over `trials` independent pixels for n = n_min, 2 n_min, ...,
 // n_max. Deterministic: the pixels' keys are fixed.

@@ -36,30 +36,39 @@ Matrix make_matrix(bool full) {
   // Frames where the wheel turns fast (past the first frozen speed), the fence moves about
   // one picket spacing per frame, and the checkerboard recedes.
   m.scenes = {{"wagon_wheel", frames(40, frame_count)},
+              {"slow_wheel", frames(10, frame_count)},
               {"picket_fence", frames(20, frame_count)},
               {"checkerboard", frames(10, frame_count)}};
   m.width = full ? 320 : 160;
   m.height = full ? 180 : 90;
   std::vector<int> spps;
   for (int n = 1; n <= (full ? 256 : 64); n *= full ? 2 : 4) spps.push_back(n);
-  std::vector<std::pair<std::string, bool>> lines = {
-      {"regular", false}, {"random", false}, {"jittered", false}, {"jittered", true},
-      {"n-rooks", false}, {"halton", false}, {"sobol", false}};
+  // Each pattern as the commands sample it (shaped to motion, labelled by its name), and the
+  // strongest patterns also as space-time cubes and padded ("jittered-cube").
+  using Line = std::pair<std::string, SpaceTime>;
+  std::vector<Line> lines = {{"regular", SpaceTime::Motion},
+                             {"random", SpaceTime::Motion},
+                             {"n-rooks", SpaceTime::Motion},
+                             {"halton", SpaceTime::Motion}};
   if (full) {
     lines = {};
-    for (const auto& name : patterns().names()) lines.push_back({name, false});
-    for (const char* name : {"jittered", "halton", "sobol", "best-candidate"}) {
-      lines.push_back({name, true});
-    }
+    for (const auto& name : patterns().names()) lines.push_back({name, SpaceTime::Motion});
   }
-  for (const auto& [name, padded] : lines) {
+  for (const char* name :
+       full ? std::vector<const char*>{"jittered", "halton", "sobol", "best-candidate"}
+            : std::vector<const char*>{"jittered", "sobol"}) {
+    if (!full) lines.push_back({name, SpaceTime::Motion});
+    lines.push_back({name, SpaceTime::Cube});
+    lines.push_back({name, SpaceTime::Padded});
+  }
+  for (const auto& [name, mode] : lines) {
     for (int spp : spps) {
       // Member by member: GCC 12 warns of an uninitialised string when a designated
       // initialiser leaves AdaptiveSettings to its defaults.
       BenchMethod method;
-      method.label = name + (padded ? "-padded" : "");
-      method.pattern = {
-          .name = name, .dims = 3, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube};
+      method.label = name;
+      if (mode != SpaceTime::Motion) method.label += "-" + space_time_name(mode);
+      method.pattern = {.name = name, .dims = 3, .space_time = mode};
       method.spp = method.parameter = spp;
       m.methods.push_back(method);
     }
@@ -94,7 +103,7 @@ Matrix make_matrix(bool full) {
 void run_matrix(const BenchOptions& o, int threads) {
   const Matrix m = make_matrix(o.full);
   std::ostringstream csv;
-  csv << "scene,reference,method,integrator,pattern,padded,parameter,spp_mean,shutter_angle,"
+  csv << "scene,reference,method,integrator,pattern,space_time,parameter,spp_mean,shutter_angle,"
          "width,height,frames,threads,wall_seconds,cpu_seconds,samples,samples_per_second,"
          "rmse,psnr,flicker,warmup_seconds\n";
   const double angle = m.shutter_angle;
@@ -110,11 +119,11 @@ void run_matrix(const BenchOptions& o, int threads) {
           static_cast<double>(m.width) * m.height * static_cast<double>(frame_list.size());
       char row[512];
       std::snprintf(row, sizeof row,
-                    "%s,%s,%s,%s,%s,%d,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
+                    "%s,%s,%s,%s,%s,%s,%d,%.3f,%g,%d,%d,%zu,%d,%.6f,%.6f,%llu,%.0f,%.6g,%.4f,"
                     "%.6g,%.6f\n",
                     name.c_str(), scene.reference_kind.c_str(), method.label.c_str(),
                     method.integrator.c_str(), method.pattern.name.c_str(),
-                    method.pattern.space_time == SpaceTime::Padded ? 1 : 0, method.parameter,
+                    space_time_name(method.pattern.space_time).c_str(), method.parameter,
                     r.samples / pixels, angle, m.width, m.height, frame_list.size(), threads,
                     r.wall_seconds, r.cpu_seconds, static_cast<unsigned long long>(r.samples),
                     r.wall_seconds > 0 ? r.samples / r.wall_seconds : 0.0, r.rmse, r.psnr,

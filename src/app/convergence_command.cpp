@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "analysis/convergence.h"
-#include "analysis/moving_bar.h"
+#include "sampling/moving_bar.h"
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "app/pattern_options.h"

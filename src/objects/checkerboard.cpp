@@ -83,7 +83,7 @@ std::optional<FilmMotion> Checkerboard::film_motion(const Camera& film, Point2 a
   }
   const auto still = film.film_shift(*p, open, *p, close);
   if (!still) return std::nullopt;
-  return film_motion_of(*still);
+  return film_motion_of(*still, /*edges_across=*/false);
 }
 
 std::unique_ptr<ExactCoverage> Checkerboard::exact(const ExactFrame&) const {

@@ -14,6 +14,7 @@ PixelMotionField::PixelMotionField(const Scene& scene, const Camera& film,
 PixelMotion PixelMotionField::at(int px, int py) const {
   double slowest = std::numeric_limits<double>::infinity(), fastest = 0;
   Point2 shift{0, 0};
+  bool edges_across = true;
   for (const auto& object : scene_.objects) {
     // Anything within the filter's square: out to its corners.
     const auto motion =
@@ -24,16 +25,19 @@ PixelMotion PixelMotionField::at(int px, int py) const {
     if (motion->fastest > fastest) {
       fastest = motion->fastest;
       shift = motion->shift;
+      edges_across = motion->edges_across;
     }
   }
   if (fastest == 0) return {};
   // In widths of the sample domain, the filter's support.
   const double support = 2 * filter_radius_;
-  const double length = std::hypot(shift.x, shift.y);
-  return {.slowest = slowest / support,
-          .fastest = fastest / support,
-          .heading_x = std::abs(shift.x) / length,
-          .heading_y = std::abs(shift.y) / length};
+  PixelMotion motion{.slowest = slowest / support, .fastest = fastest / support};
+  if (edges_across) {
+    const double length = std::hypot(shift.x, shift.y);
+    motion.heading_x = std::abs(shift.x) / length;
+    motion.heading_y = std::abs(shift.y) / length;
+  }
+  return motion;
 }
 
 }  // namespace shutter

@@ -1,12 +1,50 @@
 #include "sampling/motion_shaped_pattern.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "sampling/moving_bar.h"
 
 namespace shutter {
 
+namespace {
+
+// The model speed nearest `speed` in ratio (0 below a quarter).
+std::size_t model_speed_index(double speed) {
+  constexpr std::size_t last = std::size(MotionShapedPattern::model_speeds) - 1;
+  if (speed < 0.25) return 0;
+  const double steps = std::round(std::log2(speed)) + 2;  // 0.5 is the second
+  return static_cast<std::size_t>(std::clamp(steps, 1.0, static_cast<double>(last)));
+}
+
+// The model's points and trials for n: enough trials for a decision at small n, fewer at large
+// n so that a decision costs about a tenth of a second, and n itself at most 4096 (beyond,
+// the decision at 4096).
+std::size_t model_points(std::size_t n) {
+  return std::min<std::size_t>(n, 4096);
+}
+int model_trials(std::size_t n) {
+  return static_cast<int>(
+      std::clamp<std::size_t>((std::size_t{1} << 18) / model_points(n), 128, 1024));
+}
+
+}  // namespace
+
 MotionShapedPattern::MotionShapedPattern(std::unique_ptr<Pattern> joint,
-                                         std::unique_ptr<Pattern> padded, SpeedBand joint_speeds)
-    : joint_(std::move(joint)), padded_(std::move(padded)), joint_speeds_(joint_speeds) {}
+                                         std::unique_ptr<Pattern> padded)
+    : joint_(std::move(joint)),
+      padded_(std::move(padded)),
+      shapes_(joint_->traits().shapes_to_motion),
+      joint_wins_(1, [this](std::size_t n, std::uint64_t) {
+        std::vector<std::uint8_t> wins;
+        const std::size_t points = model_points(n);
+        for (const double speed : model_speeds) {
+          const MovingBar bar{.speed = speed};
+          wins.push_back(moving_bar_mse(*joint_, bar, points, model_trials(n)) <=
+                         moving_bar_mse(*padded_, bar, points, model_trials(n)));
+        }
+        return wins;
+      }) {}
 
 PatternTraits MotionShapedPattern::traits() const {
   // generate() gives the joint points, so their prefixes are the joint pattern's; a moving
@@ -19,17 +57,16 @@ PatternTraits MotionShapedPattern::traits() const {
   return t;
 }
 
-MotionShapedPattern::Shape MotionShapedPattern::shape_for(const PixelMotion& motion) const {
-  // A pattern that shapes its strata gives a still pixel spatial strata alone: its value does
-  // not depend on when in the shutter a sample falls.
-  if (joint_->traits().shapes_to_motion) return motion.mixed() ? Shape::Padded : Shape::Shaped;
-  if (motion.mixed()) return Shape::Padded;
-  return joint_speeds_.holds(motion.fastest) ? Shape::Joint : Shape::Padded;
+MotionShapedPattern::Shape MotionShapedPattern::shape_for(std::size_t n,
+                                                          const PixelMotion& motion) const {
+  if (shapes_) return motion.mixed() ? Shape::Padded : Shape::Shaped;
+  const auto& wins = joint_wins_.get(n).front();
+  return wins[model_speed_index(motion.fastest)] ? Shape::Joint : Shape::Padded;
 }
 
 std::size_t MotionShapedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,
                                                  std::span<SamplePoint> out) const {
-  switch (shape_for(motion)) {
+  switch (shape_for(out.size(), motion)) {
     case Shape::Joint:
       return joint_->generate(key, out);
     case Shape::Shaped:
@@ -45,12 +82,14 @@ void MotionShapedPattern::generate_moving_pixels(std::span<const std::uint64_t> 
                                                  std::span<SamplePoint> out,
                                                  std::span<std::size_t> placed) const {
   if (keys.empty()) return;
-  // A packet of still pixels (most of a frame, often) keeps the joint pattern's batch path.
-  if (shape_for({}) == Shape::Joint && std::ranges::all_of(motions, &PixelMotion::still)) {
+  const std::size_t n = out.size() / keys.size();
+  // A packet whose pixels all take the joint points keeps the joint pattern's batch path.
+  if (!shapes_ && std::ranges::all_of(motions, [&](const PixelMotion& m) {
+        return shape_for(n, m) == Shape::Joint;
+      })) {
     joint_->generate_pixels(keys, out, placed);
     return;
   }
-  const std::size_t n = out.size() / keys.size();
   for (std::size_t p = 0; p < keys.size(); ++p) {
     placed[p] = generate_moving(keys[p], motions[p], out.subspan(p * n, n));
   }

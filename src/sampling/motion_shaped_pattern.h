@@ -1,30 +1,26 @@
 #pragma once
 
-#include <limits>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "sampling/pattern.h"
+#include "sampling/precomputed_sets.h"
 
 namespace shutter {
 
-// Speeds from `from` (inclusive) to `to` (exclusive), in sample-domain widths per shutter.
-struct SpeedBand {
-  double from = 0, to = std::numeric_limits<double>::infinity();
-  bool holds(double speed) const { return speed >= from && speed < to; }
-};
-
-// A 3D pattern whose space-time shape follows each pixel's motion (--space-time motion). A
-// pixel where parts move at different speeds (a spoke passing the still rim) gets the padded
-// pattern's points, which stratify space and time each fully. Otherwise a pattern that shapes
-// its strata (PatternTraits::shapes_to_motion) shapes them to the pixel's speed, a still
-// pixel's to space alone; any other pattern gives pixels whose speed is in `joint_speeds` the
-// joint points and the rest the padded ones (where the moving-bar model finds each ahead for
-// that pattern: docs/sampling.md).
+// A 3D pattern whose space-time shape follows each pixel's motion (--space-time motion).
+//   - A pattern that shapes its own strata (PatternTraits::shapes_to_motion: the stratified
+//     ones) shapes them to the pixel's speed and heading, a still pixel's to space alone; a
+//     pixel where parts move at different speeds (a spoke passing the still rim) gets the
+//     padded points, which stratify space and time each fully.
+//   - Any other pattern gives a pixel its joint or its padded points, whichever the moving-bar
+//     model (sampling/moving_bar.h) finds the more accurate for n points at the pixel's
+//     fastest speed: measured once per n, on fixed trials, when a render first asks for n.
 // The renderer asks only under an open shutter: an instantaneous one gets the joint points.
 class MotionShapedPattern final : public Pattern {
  public:
-  MotionShapedPattern(std::unique_ptr<Pattern> joint, std::unique_ptr<Pattern> padded,
-                      SpeedBand joint_speeds);
+  MotionShapedPattern(std::unique_ptr<Pattern> joint, std::unique_ptr<Pattern> padded);
 
   // The pattern's own name: shaping to motion is what a pattern means by default.
   std::string name() const override { return joint_->name(); }
@@ -44,13 +40,19 @@ class MotionShapedPattern final : public Pattern {
                               std::span<const PixelMotion> motions, std::span<SamplePoint> out,
                               std::span<std::size_t> placed) const override;
 
-  // Which of the ways a pixel moving so gets its points.
+  // Which of the ways a pixel of n points moving so gets its points.
   enum class Shape { Joint, Shaped, Padded };
-  Shape shape_for(const PixelMotion& motion) const;
+  Shape shape_for(std::size_t n, const PixelMotion& motion) const;
+
+  // The speeds the model measures at, in sample-domain widths per shutter: a pixel takes the
+  // decision of the nearest in ratio.
+  static constexpr double model_speeds[] = {0, 0.5, 1, 2, 4, 8, 16, 32, 64};
 
  private:
   std::unique_ptr<Pattern> joint_, padded_;
-  SpeedBand joint_speeds_;
+  bool shapes_;
+  // Per n, per model speed: 1 where the joint points are the more accurate.
+  PrecomputedSets<std::uint8_t> joint_wins_;
 };
 
 }  // namespace shutter

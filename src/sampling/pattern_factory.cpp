@@ -70,34 +70,24 @@ const NamedTable<PatternEntry>& patterns() {
   static const NamedTable<PatternEntry> table(
       "--pattern",
       {{"regular", "one point at the centre of each stratum", make_regular},
-       {"random", "independent uniform points", plain<RandomPattern>, {0, 0.25}},
+       {"random", "independent uniform points", plain<RandomPattern>},
        {"jittered", "one uniform point in each stratum", make_jittered},
        {"semi-jittered", "jitter of --jitter-extent of the stratum", make_semi_jittered},
        {"n-rooks", "one point in each row and column (Latin hypercube)", plain<NRooksPattern>},
-       {"multi-jittered", "jittered and n-rooks at once", plain<MultiJitteredPattern>, {0, 0.7}},
+       {"multi-jittered", "jittered and n-rooks at once", plain<MultiJitteredPattern>},
        {"poisson-disk",
         "dart throwing with a minimum distance, up to " + std::to_string(poisson_disk_max_points) +
             " points",
-        make_poisson_disk,
-        {0.25, 2.8}},
+        make_poisson_disk},
        {"best-candidate",
         "Mitchell's best candidate, progressive, up to " +
             std::to_string(best_candidate_max_points(PatternSpec{}.best_candidate_quality)) +
             " points at the default --quality (fewer at a higher one)",
-        make_best_candidate,
-        {0.25, 2.8}},
-       {"hammersley",
-        "i/n beside radical inverses in bases 2 and 3",
-        constructed<make_hammersley>,
-        {0, 28}},
-       {"halton",
-        "radical inverses in bases 2, 3 and 5, progressive",
-        constructed<make_halton>,
-        {0, 11}},
-       {"larcher-pillichshammer",
-        "i/n beside the Larcher-Pillichshammer radical inverse",
-        constructed<make_larcher_pillichshammer>,
-        {0, 28}},
+        make_best_candidate},
+       {"hammersley", "i/n beside radical inverses in bases 2 and 3", constructed<make_hammersley>},
+       {"halton", "radical inverses in bases 2, 3 and 5, progressive", constructed<make_halton>},
+       {"larcher-pillichshammer", "i/n beside the Larcher-Pillichshammer radical inverse",
+        constructed<make_larcher_pillichshammer>},
        {"sobol", "Sobol' points, Owen-scrambled, progressive", constructed<make_sobol>}});
   return table;
 }
@@ -113,8 +103,7 @@ std::unique_ptr<Pattern> make_pattern(const PatternSpec& spec) {
   if (spec.dims == 2 || spec.space_time == SpaceTime::Cube) return entry.make(spec, spec.dims);
   auto padded = std::make_unique<PaddedPattern>(entry.make(spec, 2));
   if (spec.space_time == SpaceTime::Padded) return padded;
-  return std::make_unique<MotionShapedPattern>(entry.make(spec, 3), std::move(padded),
-                                               entry.joint_speeds);
+  return std::make_unique<MotionShapedPattern>(entry.make(spec, 3), std::move(padded));
 }
 
 void check_point_count(const Pattern& pattern, std::size_t n, const std::string& option) {

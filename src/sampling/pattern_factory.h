@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/named_table.h"
-#include "sampling/motion_shaped_pattern.h"
 #include "sampling/pattern.h"
 #include "sampling/space_time.h"
 
@@ -31,11 +30,6 @@ struct PatternEntry {
   std::string name;
   std::string help;
   std::function<std::unique_ptr<Pattern>(const PatternSpec&, int dims)> make;
-  // --space-time motion, for a pattern that does not shape its own strata: the speeds
-  // (sample-domain widths per shutter) at which a pixel moving at one speed gets the joint
-  // points rather than the padded ones, where the moving-bar model finds joint ahead at 64
-  // points (docs/sampling.md, Space and time together).
-  SpeedBand joint_speeds;
 };
 
 // Every pattern make_pattern() knows, in the order help text lists them: --pattern.

@@ -14,6 +14,13 @@ const NamedTable<SpaceTimeEntry>& space_time_modes() {
   return table;
 }
 
+const std::string& space_time_name(SpaceTime mode) {
+  for (const std::string& name : space_time_modes().names()) {
+    if (space_time_modes().at(name).mode == mode) return space_time_modes().at(name).name;
+  }
+  return space_time_modes().at("cube").name;
+}
+
 Strata motion_strata(std::size_t n, const PixelMotion& motion) {
   if (n <= 1) return {};
   auto cost = [&](const Strata& s) {

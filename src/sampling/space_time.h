@@ -24,6 +24,7 @@ struct SpaceTimeEntry {
 };
 
 const NamedTable<SpaceTimeEntry>& space_time_modes();  // --space-time
+const std::string& space_time_name(SpaceTime mode);
 
 // The strata of n points for a pixel moving as `motion` says (sample-domain widths per
 // shutter). A jittered estimate's variance grows with the number of strata a moving edge

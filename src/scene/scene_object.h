@@ -16,12 +16,15 @@ namespace shutter {
 struct FilmMotion {
   double slowest = 0, fastest = 0;
   Point2 shift{0, 0};
+  // Whether the fastest part's edges run across its motion (a spoke's sides, a picket's), so
+  // that its heading says which strata they cut; a texture's run every way.
+  bool edges_across = true;
 };
 
 // The motion of parts that all shift by `shift` on the film.
-inline FilmMotion film_motion_of(Point2 shift) {
+inline FilmMotion film_motion_of(Point2 shift, bool edges_across = true) {
   const double distance = std::hypot(shift.x, shift.y);
-  return {distance, distance, shift};
+  return {distance, distance, shift, edges_across};
 }
 
 class Camera;

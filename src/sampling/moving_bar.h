@@ -3,12 +3,12 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "analysis/convergence.h"
 #include "sampling/pattern.h"
 
 namespace shutter {
 
-// A model of one pixel whose content moves, for the speed axis of `shutter convergence`: a
+// A model of one pixel whose content moves, for the speed axis of `shutter convergence` and
+// for choosing between joint and padded points per speed (motion_shaped_pattern.h): a
 // bar `width` sample-domain widths wide crossing the domain at `speed` widths per shutter
 // interval, perpendicular to its edges (a spoke in front of its wheel's centre, a picket).
 // Each trial draws the bar's angle and where it starts, so that an estimate's error is
@@ -31,9 +31,8 @@ PixelMotion bar_motion(const MovingBar& bar, const BarTrial& trial);
 double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint& p);
 
 // The MSE of the n-point estimate over `trials` pixels, each the pattern's points for a pixel
-// moving at the bar's speed (Pattern::generate_moving_pixels), for n = n_min, 2 n_min, ...,
-// n_max, with its fitted slope. Deterministic: the trials' keys are fixed.
-ConvergenceCurve moving_bar_curve(const Pattern& pattern, const MovingBar& bar, std::size_t n_min,
-                                  std::size_t n_max, int trials);
+// moving with the bar (Pattern::generate_moving_pixels). Deterministic: the trials' keys are
+// fixed.
+double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t n, int trials);
 
 }  // namespace shutter

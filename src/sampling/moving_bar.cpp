@@ -1,4 +1,4 @@
-#include "analysis/moving_bar.h"
+#include "sampling/moving_bar.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,26 +69,23 @@ double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint&
   return u >= trial.start && u <= trial.start + bar.width ? 1 : 0;
 }
 
-ConvergenceCurve moving_bar_curve(const Pattern& pattern, const MovingBar& bar, std::size_t n_min,
-                                  std::size_t n_max, int trials) {
-  std::vector<BarTrial> drawn;
-  for (int k = 0; k < trials; ++k) drawn.push_back(draw_bar(bar, pixel_key(2025, 1, k, 0)));
-  std::vector<SamplePoint> points;
-  return fit_curve(n_min, n_max, [&](std::size_t n) {
-    points.resize(n);
-    double sum = 0;
-    for (int k = 0; k < trials; ++k) {
-      const std::uint64_t key = pixel_key(2024, 1, k, static_cast<int>(n));
-      const PixelMotion motion = bar_motion(bar, drawn[k]);
-      std::size_t placed = 0;
-      pattern.generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
-      double estimate = 0;
-      for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, drawn[k], points[i]);
-      const double error = estimate / static_cast<double>(placed ? placed : 1) - drawn[k].exact;
-      sum += error * error;
-    }
-    return sum / trials;
-  });
+double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t n, int trials) {
+  // Per thread, as the patterns' own scratch: no allocation per call once a size is seen.
+  thread_local std::vector<SamplePoint> points;
+  points.resize(n);
+  double sum = 0;
+  for (int k = 0; k < trials; ++k) {
+    const BarTrial trial = draw_bar(bar, pixel_key(2025, 1, k, 0));
+    const PixelMotion motion = bar_motion(bar, trial);
+    const std::uint64_t key = pixel_key(2024, 1, k, static_cast<int>(n));
+    std::size_t placed = 0;
+    pattern.generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
+    double estimate = 0;
+    for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, trial, points[i]);
+    const double error = estimate / static_cast<double>(placed ? placed : 1) - trial.exact;
+    sum += error * error;
+  }
+  return sum / trials;
 }
 
 }  // namespace shutter
