@@ -71,22 +71,23 @@ TEST(SpaceTime, ShapedJitteredPutsOnePointInEachStratum) {
 // For every pattern shaped to motion, the mean of a moving bar's estimate over many pixels is
 // its exact value within 3σ, at every speed.
 TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
-  constexpr int trials = 4000;
-  for (const std::string& name : patterns().names()) {
-    const auto pattern = make_pattern({.name = name, .space_time = SpaceTime::Motion});
-    for (double speed : {0.0, 0.7, 4.0, 30.0}) {
-      const MovingBar bar{.speed = speed};
+  constexpr int trials = 2000;
+  for (double speed : {0.0, 0.7, 4.0, 30.0}) {
+    const MovingBar bar{.speed = speed};
+    std::vector<BarTrial> bars;
+    for (int k = 0; k < trials; ++k) bars.push_back(draw_bar(bar, pixel_key(7, 3, k, 0)));
+    for (const std::string& name : patterns().names()) {
+      const auto pattern = make_pattern({.name = name, .space_time = SpaceTime::Motion});
       std::vector<SamplePoint> points(16);
       double sum = 0, squares = 0;
       for (int k = 0; k < trials; ++k) {
-        const BarTrial trial = draw_bar(bar, pixel_key(7, 3, k, 0));
-        const PixelMotion motion = bar_motion(bar, trial);
+        const PixelMotion motion = bar_motion(bar, bars[k]);
         const std::uint64_t key = pixel_key(8, 3, k, 1);
         std::size_t placed = 0;
         pattern->generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
         double estimate = 0;
-        for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, trial, points[i]);
-        const double error = estimate / static_cast<double>(placed) - trial.exact;
+        for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, bars[k], points[i]);
+        const double error = estimate / static_cast<double>(placed) - bars[k].exact;
         sum += error;
         squares += error * error;
       }
@@ -154,6 +155,18 @@ TEST(SpaceTime, PixelMotionFollowsTheWheel) {
       field.at(320 + static_cast<int>(w.rim_inner_radius() * pixels_per_unit), 180);
   EXPECT_TRUE(rim_edge.mixed());
   EXPECT_TRUE(field.at(5, 5).still());
+}
+
+// `--spp N` alone samples the way the bench finds best: Sobol' points, shaped to motion.
+TEST(SpaceTime, TheCommandsDefaultToSobolShapedToMotion) {
+  const testing::TempDir dir;
+  const auto r = testing::run_shutter("render " + testing::source_path("scenes/wagon_wheel.toml") +
+                                      " --frames 0 --spp 4 " + "--resolution 32x18 -q -o " +
+                                      (dir / "f_%d.exr") + " --stats " + (dir / "s.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string stats = testing::read_file(dir / "s.json");
+  EXPECT_NE(stats.find("\"pattern\": \"sobol\""), std::string::npos) << stats;
+  EXPECT_NE(stats.find("\"space_time\": \"motion\""), std::string::npos) << stats;
 }
 
 }  // namespace

@@ -6,7 +6,9 @@ void add_pattern_options(CLI::App& command, PatternSpec& spec) {
   command.add_option("--pattern", spec.name, "Sampling pattern. " + patterns().help())
       ->check(CLI::IsMember(patterns().names()))
       ->capture_default_str();
-  // The commands sample the way the bench finds best; the library makes what it is asked.
+  // The commands sample the way the bench finds best (docs/performance.md); the library makes
+  // what it is asked.
+  spec.name = "sobol";
   spec.space_time = SpaceTime::Motion;
   auto* space_time =
       command

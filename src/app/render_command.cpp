@@ -183,6 +183,9 @@ void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threa
       {"spp", s.samples_per_pixel},
       {"pattern", integrators().at(o.integrator).uses_pattern ? nlohmann::json(setup.pattern.name())
                                                               : nlohmann::json()},
+      {"space_time", integrators().at(o.integrator).uses_pattern
+                         ? nlohmann::json(space_time_name(o.pattern.space_time))
+                         : nlohmann::json()},
       {"shutter_open", s.shutter.open()},
       {"shutter_close", s.shutter.close()},
       {"shutter_shape", o.shutter_shape},

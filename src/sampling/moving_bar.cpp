@@ -46,8 +46,9 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
   BarTrial trial{c, s, first + (last - first) * rng.next_double(), 0};
   const SliceDensity density{low, std::min(std::abs(c), std::abs(s)),
                              std::max(std::abs(c), std::abs(s))};
-  // Both factors are piecewise linear: the midpoint rule on this many steps errs by ~1e-9.
-  constexpr int steps = 20000;
+  // Both factors are piecewise linear, with a few kinks: the midpoint rule on this many steps
+  // errs by under 1e-6, far below the errors of the estimates it judges.
+  constexpr int steps = 2000;
   const double du = (high - low) / steps;
   for (int i = 0; i < steps; ++i) {
     const double u = low + (i + 0.5) * du;
