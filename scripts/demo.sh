@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and renders the wagon-wheel demonstration into videos/,
 # saying what it is doing as it goes and, at the end, what it made and how long it took.
-#   wagon_wheel_side_by_side.mp4  instantaneous 1 spp | 360° shutter, 16 jittered space-time spp
+#   wagon_wheel_side_by_side.mp4  instantaneous 1 spp | 360° shutter, 16 space-time spp
 #   wagon_wheel_demo.mp4          four labelled panels with the true and the apparent speed:
 #                                 instantaneous 1 spp; 360° box with regular time samples;
-#                                 360° box with joint jittered space-time samples; a tent shutter
+#                                 360° box with the default space-time samples; a tent shutter
 #                                 over two frame intervals with the same samples
 #   wagon_wheel_speed.png         apparent against true speed, measured on those renders
 #   wagon_wheel_contrast.png      how visible the spokes stay, against the shutters' transfer
@@ -30,7 +30,8 @@ scene=scenes/wagon_wheel.toml
 common=(--resolution 640x360 -q)
 
 # The four ways every scene is shown: instantaneous at 1 spp; a 360° box shutter with regular
-# samples; the same with joint jittered space-time samples; a tent over two frame intervals.
+# samples (the lecture's lattice, as space-time cubes); the same with the default space-time
+# samples (Sobol' points shaped to each pixel's motion); a tent over two frame intervals.
 # Lossless intermediates, so every video is encoded once from exact frames.
 render_four_ways() {  # scene, prefix of the outputs in $work
   local scene=$1 prefix=$2
@@ -38,35 +39,36 @@ render_four_ways() {  # scene, prefix of the outputs in $work
   "$shutter" render "$scene" "${common[@]}" --spp 1 --pattern random --shutter-angle 0 \
     -o "$work/${prefix}instantaneous.mkv"
   say "rendering $scene: 360° box shutter, 16 regular samples"
-  "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern regular --shutter-angle 360 \
+  "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern regular --space-time cube \
+    --shutter-angle 360 \
     -o "$work/${prefix}regular.mkv"
-  say "rendering $scene: 360° box shutter, 16 joint jittered samples"
-  "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered --shutter-angle 360 \
-    -o "$work/${prefix}jittered.mkv"
+  say "rendering $scene: 360° box shutter, 16 samples"
+  "$shutter" render "$scene" "${common[@]}" --spp 16 --shutter-angle 360 \
+    -o "$work/${prefix}sobol.mkv"
   say "rendering $scene: tent shutter over two frames"
-  "$shutter" render "$scene" "${common[@]}" --spp 16 --pattern jittered \
+  "$shutter" render "$scene" "${common[@]}" --spp 16 \
     --shutter-open -0.5 --shutter-close 1.5 --shutter-shape tent -o "$work/${prefix}tent.mkv"
 }
 labels=(--label "instantaneous shutter, 1 spp"
         --label "360 deg box shutter, 16 regular samples"
-        --label "360 deg box shutter, 16 joint jittered (x,y,t)"
-        --label "tent shutter over 2 frames, 16 joint jittered")
+        --label "360 deg box shutter, 16 Sobol' (x,y,t)"
+        --label "tent shutter over 2 frames, 16 Sobol'")
 
 # The videos people download: encoded after the renders, with no render to share the cores
 # with, so at x264's veryfast (files about half the size of the default ultrafast's).
 small=(--x264-preset veryfast)
 render_four_ways "$scene" ""
 say "encoding videos/wagon_wheel_side_by_side.mp4"
-"$shutter" montage "$work/instantaneous.mkv" "$work/jittered.mkv" --crf 20 "${small[@]}" \
+"$shutter" montage "$work/instantaneous.mkv" "$work/sobol.mkv" --crf 20 "${small[@]}" \
   "${labels[0]}" "${labels[1]}" "${labels[4]}" "${labels[5]}" \
   -o videos/wagon_wheel_side_by_side.mp4
 say "encoding videos/wagon_wheel_demo.mp4 (four panels, with the analyser's readout)"
-"$shutter" montage "$work/instantaneous.mkv" "$work/regular.mkv" "$work/jittered.mkv" \
+"$shutter" montage "$work/instantaneous.mkv" "$work/regular.mkv" "$work/sobol.mkv" \
   "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 "${labels[@]}" "${small[@]}" \
   -o videos/wagon_wheel_demo.mp4
 
 say "measuring the apparent speed and contrast, and charting them"
-for method in instantaneous regular jittered tent; do
+for method in instantaneous regular sobol tent; do
   "$shutter" analyze wheel "$work/$method.mkv" --scene "$scene" --csv "$work/$method.csv" >/dev/null
   cp "$work/$method.csv" "videos/wagon_wheel_$method.csv"
 done
@@ -81,10 +83,10 @@ fence_window=160,176,320,216  # where the fence analyser looks: on screen, and b
 render_four_ways "$fence" fence_
 say "encoding videos/picket_fence_demo.mp4"
 "$shutter" montage "$work/fence_instantaneous.mkv" "$work/fence_regular.mkv" \
-  "$work/fence_jittered.mkv" "$work/fence_tent.mkv" --columns 2 "${labels[@]}" --crf 24 \
+  "$work/fence_sobol.mkv" "$work/fence_tent.mkv" --columns 2 "${labels[@]}" --crf 24 \
   --fence-window "$fence_window" --fence-period 12 "${small[@]}" -o videos/picket_fence_demo.mp4
 say "measuring the picket fence's creep and flicker"
-for method in instantaneous regular jittered tent; do
+for method in instantaneous regular sobol tent; do
   "$shutter" analyze fence "$work/fence_$method.mkv" --window "$fence_window" --period 12 \
     --csv "videos/picket_fence_$method.csv" | tail -1 | sed "s/^/picket fence, $method: /"
 done

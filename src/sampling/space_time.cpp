@@ -1,6 +1,9 @@
 #include "sampling/space_time.h"
 
-#include <tuple>
+#include <algorithm>
+#include <limits>
+#include <utility>
+#include <vector>
 
 namespace shutter {
 
@@ -21,20 +24,51 @@ const std::string& space_time_name(SpaceTime mode) {
   return space_time_modes().at("cube").name;
 }
 
+namespace {
+
+// One way of writing n as nx · ny · nt, with the reciprocals the cost weighs.
+struct Factorisation {
+  Strata strata;
+  double per_x, per_y, per_t;
+};
+
+// Every way of writing n as nx · ny · nt, those the ties go to first: nx == ny, then more
+// spatial strata. Patterns ask for the same n pixel after pixel: the last list is kept per
+// thread.
+const std::vector<Factorisation>& factorisations(std::size_t n) {
+  thread_local std::size_t last_n = 0;
+  thread_local std::vector<Factorisation> last;
+  if (n != last_n) {
+    last.clear();
+    for (std::size_t a = 1; a <= n; ++a) {
+      if (n % a != 0) continue;
+      for (std::size_t b = 1; b <= n / a; ++b) {
+        if ((n / a) % b != 0) continue;
+        const Strata s{a, b, n / a / b};
+        last.push_back({s, 1.0 / s.nx, 1.0 / s.ny, 1.0 / s.nt});
+      }
+    }
+    std::ranges::stable_sort(last, {}, [](const Factorisation& f) {
+      return std::pair(f.strata.nx == f.strata.ny ? 0 : 1,
+                       -static_cast<double>(f.strata.nx * f.strata.ny));
+    });
+    last_n = n;
+  }
+  return last;
+}
+
+}  // namespace
+
 Strata motion_strata(std::size_t n, const PixelMotion& motion) {
   if (n <= 1) return {};
-  auto cost = [&](const Strata& s) {
-    return std::make_tuple(
-        motion.heading_x / s.nx + motion.heading_y / s.ny + motion.fastest / s.nt,
-        s.nx == s.ny ? 0 : 1, -static_cast<double>(s.nx * s.ny));
-  };
   Strata best{1, 1, n};
-  for (std::size_t a = 1; a <= n; ++a) {
-    if (n % a != 0) continue;
-    for (std::size_t b = 1; b <= n / a; ++b) {
-      if ((n / a) % b != 0) continue;
-      const Strata s{a, b, n / a / b};
-      if (cost(s) < cost(best)) best = s;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Factorisation& f : factorisations(n)) {
+    const double cost =
+        motion.heading_x * f.per_x + motion.heading_y * f.per_y + motion.fastest * f.per_t;
+    if (cost < lowest) {
+      lowest = cost;
+      best = f.strata;
     }
   }
   return best;

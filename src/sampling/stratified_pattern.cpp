@@ -99,17 +99,23 @@ std::size_t StratifiedPattern::generate_moving(std::uint64_t key, const PixelMot
   if (dims_ != 3) return generate(key, out);
   const std::size_t n = out.size();
   const Strata s = motion_strata(n, motion);
-  // Neighbouring pixels mostly move alike: the last strata's starts are kept per thread.
-  thread_local Strata last{};
-  thread_local std::uint64_t last_span = 0;
-  thread_local std::vector<std::uint64_t> starts;
-  if (s.nx != last.nx || s.ny != last.ny || s.nt != last.nt || span_ != last_span ||
-      starts.size() != 3 * n) {
-    starts = cell_starts(s, 3, span_);
-    last = s;
-    last_span = span_;
+  // A frame's pixels take a few shapes between them: each shape's starts are kept per thread,
+  // the most recent first, a handful at most.
+  struct Shaped {
+    Strata strata;
+    std::uint64_t span;
+    std::vector<std::uint64_t> starts;
+  };
+  thread_local std::vector<Shaped> kept;
+  auto it = std::ranges::find_if(kept, [&](const Shaped& k) {
+    return k.strata.nx == s.nx && k.strata.ny == s.ny && k.strata.nt == s.nt && k.span == span_;
+  });
+  if (it == kept.end()) {
+    if (kept.size() == 8) kept.pop_back();
+    kept.insert(kept.begin(), Shaped{s, span_, cell_starts(s, 3, span_)});
+    it = kept.begin();
   }
-  place_in_cells<3>(starts.data(), draws_for({&key, 1}, n, span_), span_, s, n, 1, out.data());
+  place_in_cells<3>(it->starts.data(), draws_for({&key, 1}, n, span_), span_, s, n, 1, out.data());
   return n;
 }
 
