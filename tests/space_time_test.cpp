@@ -146,15 +146,15 @@ TEST(SpaceTime, PixelMotionFollowsTheWheel) {
   const Shutter shutter = Shutter::from_angle(360);
   const PixelMotionField field(scene, film, shutter.interval_of(10, scene.frame_duration()), 0.5);
   const double pixels_per_unit = 360 / 2.4, rho = 0.5;
-  const PixelMotion spokes = field.at(320 + static_cast<int>(rho * pixels_per_unit), 180);
+  const PixelMotion spokes = field.at(320 + static_cast<int>(rho * pixels_per_unit), 180, 1);
   const double expected = 2 * std::numbers::pi * 2.5 / 24 * (rho + 0.5 / pixels_per_unit) *
                           pixels_per_unit;  // at the pixel's centre
   EXPECT_NEAR(spokes.fastest, expected, 0.01 * expected);
   EXPECT_FALSE(spokes.mixed());
   const PixelMotion rim_edge =
-      field.at(320 + static_cast<int>(w.rim_inner_radius() * pixels_per_unit), 180);
+      field.at(320 + static_cast<int>(w.rim_inner_radius() * pixels_per_unit), 180, 1);
   EXPECT_TRUE(rim_edge.mixed());
-  EXPECT_TRUE(field.at(5, 5).still());
+  EXPECT_TRUE(field.at(5, 5, 4).still());
 }
 
 // `--spp N` alone samples the way the bench finds best: Sobol' points, shaped to motion.

@@ -1,5 +1,6 @@
 #include "render/frame_renderer.h"
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -24,7 +25,7 @@ FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& patte
       filter_(filter),
       settings_(settings),
       camera_(geometry.scene().camera, settings.width, settings.height),
-      shapes_to_motion_(pattern.traits().shapes_to_motion && !settings.shutter.instantaneous()) {
+      follows_motion_(pattern.traits().follows_motion && !settings.shutter.instantaneous()) {
   check_point_count(pattern, static_cast<std::size_t>(settings.samples_per_pixel), "--spp");
 }
 
@@ -33,7 +34,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter);
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
   std::optional<PixelMotionField> motion;
-  if (shapes_to_motion_)
+  if (follows_motion_)
     motion.emplace(geometry_.scene(), camera_, traced.interval(), filter_.radius());
   Image image(settings_.width, settings_.height);
   for_each_tile(TileGrid(settings_.width, settings_.height), meter,
@@ -77,9 +78,7 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
   // but none are traced.
   if (motion) {
     PixelMotion motions[packet_size];
-    for (int lane = 0; lane < packet_size; ++lane) {
-      motions[lane] = motion->at(bx + lane % packet_side, by + lane / packet_side);
-    }
+    std::fill(std::begin(motions), std::end(motions), motion->at(bx, by, packet_side));
     pattern_.generate_moving_pixels(keys, motions, {lane_points, packet_size * spp}, placed);
   } else {
     pattern_.generate_pixels(keys, {lane_points, packet_size * spp}, placed);

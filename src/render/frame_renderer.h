@@ -48,7 +48,7 @@ class FrameRenderer final : public FrameIntegrator {
   const PixelFilter& filter_;
   RenderSettings settings_;
   Camera camera_;
-  bool shapes_to_motion_;  // whether each pixel's points follow its motion (--space-time motion)
+  bool follows_motion_;  // whether each pixel's points follow its motion (--space-time motion)
 };
 
 }  // namespace shutter

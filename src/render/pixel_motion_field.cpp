@@ -11,15 +11,16 @@ PixelMotionField::PixelMotionField(const Scene& scene, const Camera& film,
                                    const Shutter::Interval& interval, double filter_radius)
     : scene_(scene), film_(film), interval_(interval), filter_radius_(filter_radius) {}
 
-PixelMotion PixelMotionField::at(int px, int py) const {
+PixelMotion PixelMotionField::at(int px, int py, int side) const {
+  const double half = 0.5 * side;
   double slowest = std::numeric_limits<double>::infinity(), fastest = 0;
   Point2 shift{0, 0};
   bool edges_across = true;
   for (const auto& object : scene_.objects) {
-    // Anything within the filter's square: out to its corners.
-    const auto motion =
-        object->film_motion(film_, {px + 0.5, py + 0.5}, filter_radius_ * std::numbers::sqrt2,
-                            interval_.open, interval_.close, scene_.duration());
+    // Anything within the block's filter squares: out to their corners.
+    const auto motion = object->film_motion(film_, {px + half, py + half},
+                                            (half - 0.5 + filter_radius_) * std::numbers::sqrt2,
+                                            interval_.open, interval_.close, scene_.duration());
     if (!motion) continue;
     slowest = std::min(slowest, motion->slowest);
     if (motion->fastest > fastest) {

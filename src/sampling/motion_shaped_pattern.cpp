@@ -40,8 +40,9 @@ MotionShapedPattern::MotionShapedPattern(std::unique_ptr<Pattern> joint,
         const std::size_t points = model_points(n);
         for (const double speed : model_speeds) {
           const MovingBar bar{.speed = speed};
-          wins.push_back(moving_bar_mse(*joint_, bar, points, model_trials(n)) <=
-                         moving_bar_mse(*padded_, bar, points, model_trials(n)));
+          const auto trials = draw_bars(bar, model_trials(n));
+          wins.push_back(moving_bar_mse(*joint_, bar, trials, points) <=
+                         moving_bar_mse(*padded_, bar, trials, points));
         }
         return wins;
       }) {}
@@ -52,7 +53,7 @@ PatternTraits MotionShapedPattern::traits() const {
   PatternTraits t = joint_->traits();
   const PatternTraits p = padded_->traits();
   t.can_fail = t.can_fail || p.can_fail;
-  t.shapes_to_motion = true;
+  t.follows_motion = true;
   t.max_points = std::min(t.max_points, p.max_points);
   return t;
 }
@@ -83,12 +84,16 @@ void MotionShapedPattern::generate_moving_pixels(std::span<const std::uint64_t> 
                                                  std::span<std::size_t> placed) const {
   if (keys.empty()) return;
   const std::size_t n = out.size() / keys.size();
-  // A packet whose pixels all take the joint points keeps the joint pattern's batch path.
-  if (!shapes_ && std::ranges::all_of(motions, [&](const PixelMotion& m) {
-        return shape_for(n, m) == Shape::Joint;
-      })) {
-    joint_->generate_pixels(keys, out, placed);
-    return;
+  // Pixels that move alike (a packet, as the renderer asks) go to one construction at once.
+  if (std::ranges::all_of(motions, [&](const PixelMotion& m) { return m == motions[0]; })) {
+    switch (shape_for(n, motions[0])) {
+      case Shape::Joint:
+        return joint_->generate_pixels(keys, out, placed);
+      case Shape::Shaped:
+        return joint_->generate_shaped_pixels(keys, motions[0], out, placed);
+      case Shape::Padded:
+        return padded_->generate_pixels(keys, out, placed);
+    }
   }
   for (std::size_t p = 0; p < keys.size(); ++p) {
     placed[p] = generate_moving(keys[p], motions[p], out.subspan(p * n, n));

@@ -47,8 +47,8 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
   const SliceDensity density{low, std::min(std::abs(c), std::abs(s)),
                              std::max(std::abs(c), std::abs(s))};
   // Both factors are piecewise linear, with a few kinks: the midpoint rule on this many steps
-  // errs by under 1e-6, far below the errors of the estimates it judges.
-  constexpr int steps = 2000;
+  // errs by about 1e-5, far below the errors of the estimates it judges.
+  constexpr int steps = 500;
   const double du = (high - low) / steps;
   for (int i = 0; i < steps; ++i) {
     const double u = low + (i + 0.5) * du;
@@ -70,23 +70,33 @@ double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint&
   return u >= trial.start && u <= trial.start + bar.width ? 1 : 0;
 }
 
-double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t n, int trials) {
+std::vector<BarTrial> draw_bars(const MovingBar& bar, int trials) {
+  std::vector<BarTrial> drawn;
+  for (int k = 0; k < trials; ++k) drawn.push_back(draw_bar(bar, pixel_key(2025, 1, k, 0)));
+  return drawn;
+}
+
+double moving_bar_mse(const Pattern& pattern, const MovingBar& bar,
+                      std::span<const BarTrial> trials, std::size_t n) {
   // Per thread, as the patterns' own scratch: no allocation per call once a size is seen.
   thread_local std::vector<SamplePoint> points;
   points.resize(n);
   double sum = 0;
-  for (int k = 0; k < trials; ++k) {
-    const BarTrial trial = draw_bar(bar, pixel_key(2025, 1, k, 0));
-    const PixelMotion motion = bar_motion(bar, trial);
-    const std::uint64_t key = pixel_key(2024, 1, k, static_cast<int>(n));
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    const PixelMotion motion = bar_motion(bar, trials[k]);
+    const std::uint64_t key = pixel_key(2024, 1, static_cast<int>(k), static_cast<int>(n));
     std::size_t placed = 0;
     pattern.generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
     double estimate = 0;
-    for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, trial, points[i]);
-    const double error = estimate / static_cast<double>(placed ? placed : 1) - trial.exact;
+    for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, trials[k], points[i]);
+    const double error = estimate / static_cast<double>(placed ? placed : 1) - trials[k].exact;
     sum += error * error;
   }
-  return sum / trials;
+  return sum / static_cast<double>(trials.size());
+}
+
+double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t n, int trials) {
+  return moving_bar_mse(pattern, bar, draw_bars(bar, trials), n);
 }
 
 }  // namespace shutter

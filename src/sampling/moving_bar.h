@@ -2,6 +2,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "sampling/pattern.h"
 
@@ -34,5 +36,9 @@ double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint&
 // moving with the bar (Pattern::generate_moving_pixels). Deterministic: the trials' keys are
 // fixed.
 double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t n, int trials);
+// The same over trials drawn once (draw_bars), to judge several patterns on the same bars.
+std::vector<BarTrial> draw_bars(const MovingBar& bar, int trials);
+double moving_bar_mse(const Pattern& pattern, const MovingBar& bar,
+                      std::span<const BarTrial> trials, std::size_t n);
 
 }  // namespace shutter

@@ -13,6 +13,7 @@ struct PixelMotion {
   // over all directions, 2/π each, where it is not known.
   double heading_x = 0.6366197723675814, heading_y = 0.6366197723675814;
   bool still() const { return fastest == 0; }
+  constexpr bool operator==(const PixelMotion&) const = default;
   // Parts moving at speeds this far apart want different strata: no one shape fits both.
   bool mixed() const { return slowest < 0.5 * fastest; }  // false for a still pixel
 };

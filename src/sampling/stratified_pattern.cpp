@@ -94,13 +94,11 @@ StratifiedPattern::StratifiedPattern(std::string name, int dims, double extent)
         return cell_starts(balanced_strata(n, dims_), dims_, span_);
       }) {}
 
-std::size_t StratifiedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,
-                                               std::span<SamplePoint> out) const {
-  if (dims_ != 3) return generate(key, out);
-  const std::size_t n = out.size();
-  const Strata s = motion_strata(n, motion);
-  // A frame's pixels take a few shapes between them: each shape's starts are kept per thread,
-  // the most recent first, a handful at most.
+namespace {
+
+// The cell starts of shaped strata. A frame's pixels take a few shapes between them: each
+// shape's starts are kept per thread, the most recent first, a handful at most.
+const std::uint64_t* shaped_starts(const Strata& s, std::uint64_t span) {
   struct Shaped {
     Strata strata;
     std::uint64_t span;
@@ -108,15 +106,36 @@ std::size_t StratifiedPattern::generate_moving(std::uint64_t key, const PixelMot
   };
   thread_local std::vector<Shaped> kept;
   auto it = std::ranges::find_if(kept, [&](const Shaped& k) {
-    return k.strata.nx == s.nx && k.strata.ny == s.ny && k.strata.nt == s.nt && k.span == span_;
+    return k.strata.nx == s.nx && k.strata.ny == s.ny && k.strata.nt == s.nt && k.span == span;
   });
   if (it == kept.end()) {
     if (kept.size() == 8) kept.pop_back();
-    kept.insert(kept.begin(), Shaped{s, span_, cell_starts(s, 3, span_)});
+    kept.insert(kept.begin(), Shaped{s, span, cell_starts(s, 3, span)});
     it = kept.begin();
   }
-  place_in_cells<3>(it->starts.data(), draws_for({&key, 1}, n, span_), span_, s, n, 1, out.data());
-  return n;
+  return it->starts.data();
+}
+
+}  // namespace
+
+std::size_t StratifiedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,
+                                               std::span<SamplePoint> out) const {
+  std::size_t placed;
+  generate_shaped_pixels({&key, 1}, motion, out, {&placed, 1});
+  return placed;
+}
+
+void StratifiedPattern::generate_shaped_pixels(std::span<const std::uint64_t> keys,
+                                               const PixelMotion& motion,
+                                               std::span<SamplePoint> out,
+                                               std::span<std::size_t> placed) const {
+  if (keys.empty()) return;
+  if (dims_ != 3) return generate_pixels(keys, out, placed);
+  const std::size_t n = out.size() / keys.size();
+  const Strata s = motion_strata(n, motion);
+  place_in_cells<3>(shaped_starts(s, span_), draws_for(keys, n, span_), span_, s, n, keys.size(),
+                    out.data());
+  std::fill(placed.begin(), placed.end(), n);
 }
 
 std::size_t StratifiedPattern::generate(std::uint64_t key, std::span<SamplePoint> out) const {
