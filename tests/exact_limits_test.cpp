@@ -52,13 +52,17 @@ double largest_red_difference(const Image& a, const Image& b) {
 
 // The issue's two scenes: wheels side by side whose rims cross, and a fence in front of a
 // wheel. Both render with samples; exact refuses them and names the two objects.
-constexpr const char* overlapping_wheels = R"(
+// Both scenes' camera: orthographic, 64x36, 24 fps.
+constexpr const char* small_camera = R"(
 [camera]
 type = "orthographic"
 resolution = [64, 36]
 height = 2.4
 [animation]
 fps = 24
+)";
+
+const std::string overlapping_wheels = std::string(small_camera) + R"(
 [[wheel]]
 center = [-0.4, 0]
 radius = 0.9
@@ -70,13 +74,7 @@ spokes = 5
 speed = -2
 )";
 
-constexpr const char* fence_before_wheel = R"(
-[camera]
-type = "orthographic"
-resolution = [64, 36]
-height = 2.4
-[animation]
-fps = 24
+const std::string fence_before_wheel = std::string(small_camera) + R"(
 [[fence]]
 pickets = 12
 picket_width = 0.1
@@ -96,8 +94,7 @@ TEST(ExactLimits, ObjectsThatMayOverlapAreRefusedNamingThem) {
   const std::string fence =
       substituted(substituted(fence_before_wheel, "%X%", "-1.8"), "%V%", "0.4");
   for (const auto& [text, names] :
-       {std::pair{std::string(overlapping_wheels), "wheel[0] and wheel[1]"},
-        std::pair{fence, "and fence[0]"}}) {
+       {std::pair{overlapping_wheels, "wheel[0] and wheel[1]"}, std::pair{fence, "and fence[0]"}}) {
     const Scene scene = parse_scene(text, "overlap.toml");
     try {
       exact_at(scene, 0);
