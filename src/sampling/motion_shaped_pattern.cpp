@@ -18,8 +18,8 @@ std::size_t model_speed_index(double speed) {
 }
 
 // The model's points and trials for n: enough trials for a decision at small n, fewer at large
-// n so that a decision costs about a tenth of a second, and n itself at most 4096 (beyond,
-// the decision at 4096).
+// n so that the points judged stay about 2^18 a speed, and n itself at most 4096 (beyond, the
+// decision at 4096).
 std::size_t model_points(std::size_t n) {
   return std::min<std::size_t>(n, 4096);
 }
