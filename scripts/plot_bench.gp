@@ -59,7 +59,7 @@ do for [chart in "seconds budget samples flicker"] {
     # (the samples chart's carries each scene's slopes); every panel keeps the same width.
     set lmargin at screen 0.07
     set rmargin at screen 0.76
-    if (chart eq "samples" || s eq word(scenes, 1)) { set key at screen 0.99, graph 1 right top } \
+    if (chart eq "samples" || s eq word(scenes, 1)) { set key at screen 0.99, graph 1 right top spacing 0.8 samplen 2.5 font ",9" } \
     else { unset key }
     set xlabel (chart eq "samples" ? "samples per pixel" : "seconds per frame (2 threads)")
     set ylabel (chart eq "flicker" ? "flicker" : "RMSE")
