@@ -77,9 +77,10 @@ gnuplot -e "dir='$work'; out='videos/wagon_wheel_speed.png'" scripts/plot_wagon_
 c0=$(awk -F, 'NR > 1 { s += $6; n++ } END { printf "%.2f", s / n }' "$work/instantaneous.csv")
 gnuplot -e "dir='$work'; out='videos/wagon_wheel_contrast.png'; c0=$c0" \
   scripts/plot_wagon_wheel_contrast.gp
-# The picket fence, receding and moving 0.92 of a picket spacing per frame: the same four ways.
-fence=scenes/picket_fence.toml
-fence_window=160,176,320,216  # where the fence analyser looks: on screen, and below
+# The picket fence from near it, receding and moving 0.92 of a picket spacing per frame: the same
+# four ways. The analyser looks where the pickets are 12 pixels apart, on screen and below.
+fence=scenes/picket_fence_near.toml
+fence_window=440,120,520,240
 render_four_ways "$fence" fence_
 say "encoding videos/picket_fence_demo.mp4"
 "$shutter" montage "$work/fence_instantaneous.mkv" "$work/fence_regular.mkv" \
