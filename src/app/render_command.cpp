@@ -43,6 +43,8 @@ struct RenderOptions {
   std::optional<double> shutter_open, shutter_close;
   std::string shutter_shape = "box";
   double shutter_ramp = 0.25;
+  std::optional<std::string> rolling_shutter;
+  std::optional<double> rolling_duration;
   std::string integrator = "pattern";
   double tolerance = 1e-5;
   std::string filter = "box";
@@ -99,6 +101,26 @@ Shutter render_shutter(const RenderOptions& o, const Scene& scene) {
   }
   const double angle = o.shutter_angle.value_or(scene.animation.shutter_angle);
   return Shutter(0, angle / 360, shape, o.shutter_ramp);
+}
+
+// The scene's readout, or the command line's in its place: each option replaces its half, and
+// a rolling order needs a skew from one or the other.
+void apply_readout_options(const RenderOptions& o, Scene& scene) {
+  Readout& r = scene.camera.readout;
+  if (o.rolling_shutter) {
+    if (*o.rolling_shutter != "none" && r.order == "none" && !o.rolling_duration) {
+      throw InputError("--rolling-shutter " + *o.rolling_shutter +
+                       " needs --rolling-duration, the readout's share of the frame interval "
+                       "from 0 to 1");
+    }
+    r.order = *o.rolling_shutter;
+    if (r.order == "none") r.skew = 0;
+  }
+  if (o.rolling_duration) r.skew = *o.rolling_duration;
+  if (const std::string why = readout_problem(r, "--rolling-shutter", "--rolling-duration");
+      !why.empty()) {
+    throw InputError(scene.source + ": " + why);
+  }
 }
 
 // The frames of the range, less those already complete on disk when resuming. Files appear only
@@ -189,6 +211,8 @@ void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threa
       {"shutter_open", s.shutter.open()},
       {"shutter_close", s.shutter.close()},
       {"shutter_shape", o.shutter_shape},
+      {"rolling_shutter", setup.geometry.scene().camera.readout.order},
+      {"rolling_duration", setup.geometry.scene().camera.readout.skew},
       {"filter", setup.filter.name()},
       {"filter_radius", setup.filter.radius()},
       {"seed", s.seed},
@@ -234,7 +258,8 @@ void run_render(const RenderOptions& o) {
   // between opening the output and rendering once killed the process and left the partial file.
   catch_stop_signals();
   check_outputs(o);
-  const Scene scene = load_scene(o.scene);
+  Scene scene = load_scene(o.scene);
+  apply_readout_options(o, scene);
   const RenderSettings settings = render_settings(o, scene);
   const std::vector<std::int64_t> frames =
       frames_to_render(o, parse_frame_range(o.frames, scene.animation.frames), settings);
@@ -308,6 +333,14 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shutter-ramp", o->shutter_ramp,
                   "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
       ->capture_default_str();
+  cmd->add_option("--rolling-shutter", o->rolling_shutter,
+                  "The order in which lines start their exposure (default: the scene's, else "
+                  "none). " + readout_orders().help())
+      ->check(CLI::IsMember(readout_orders().names()));
+  cmd->add_option("--rolling-duration", o->rolling_duration,
+                  "Rolling shutter: from the first line's opening to one past the last's, as a "
+                  "fraction of the frame interval (default: the scene's)")
+      ->check(number_in(0.0, 1.0));
   cmd->add_option("--integrator", o->integrator, integrators().help())
       ->check(CLI::IsMember(integrators().names()))
       ->capture_default_str();

@@ -46,13 +46,21 @@ class Shutter {
   }
 
   // When the shutter opens and closes (seconds) for frame number `frame`, frames
-  // frame_duration apart: the interval every integrator renders that frame over.
+  // frame_duration apart: the interval every integrator renders that frame over, or under a
+  // rolling shutter, the first line's.
   struct Interval {
     double open, close;
   };
   Interval interval_of(std::int64_t frame, double frame_duration) const {
     const double frame_time = static_cast<double>(frame) * frame_duration;
     return {time_at(0, frame_time, frame_duration), time_at(1, frame_time, frame_duration)};
+  }
+  // From the first line's opening to the last line's closing, when the readout delays the
+  // last line by `readout_skew` of a frame interval (Camera::readout_skew): what the frame's
+  // motion must cover. The interval itself for a global shutter.
+  Interval span_of(std::int64_t frame, double frame_duration, double readout_skew) const {
+    const Interval first = interval_of(frame, frame_duration);
+    return {first.open, first.close + readout_skew * frame_duration};
   }
 
  private:

@@ -96,8 +96,12 @@ class FenceCoverage final : public ExactCoverage {
   // Per picket, what it can do during the exposure, so pixels test only the pickets that can
   // reach them.
   FenceCoverage(const Fence& fence, const ExactFrame& frame) : fence_(fence), f_(frame) {
+    // Reach while any line is exposed; crossings during one line's exposure, a share of it.
+    const double swept = frame.last_close() - frame.open;
+    const double share = swept > 0 ? frame.span() / swept : 1;
     for (int i = 0; i < fence.pickets; ++i) {
-      reach_.push_back(picket_reach(fence, i, frame.film, frame.open, frame.close));
+      reach_.push_back(picket_reach(fence, i, frame.film, frame.open, frame.last_close()));
+      if (reach_.back()) reach_.back()->crossings *= share;
     }
   }
 
@@ -113,7 +117,7 @@ class FenceCoverage final : public ExactCoverage {
         const std::size_t n = film_polygon(f_.film, picket_corners(fence_, i, t), t, poly);
         return convex_polygon_box_area(std::span<const Point2>(poly.data(), n), box);
       };
-      area += f_.over_shutter(coverage, reach_[i]->crossings,
+      area += f_.over_shutter(coverage, pixel.delay, reach_[i]->crossings,
                               f_.tolerance / static_cast<double>(candidates.size()));
     }
     f_.add(value, fence_.color, area / pixel.area);

@@ -14,6 +14,23 @@ namespace shutter {
 
 namespace {
 
+// A rolling order needs its skew, given even where it is 0: a rolling shutter that silently
+// reads its lines all at once is a typo's result more often than a choice.
+Readout read_readout(TomlReader& t) {
+  Readout r;
+  r.order = t.choice("rolling_shutter", r.order, readout_orders().names());
+  if (r.order != "none" && !t.has("rolling_duration")) {
+    t.fail("rolling_shutter", "needs rolling_duration, the readout's share of the frame "
+                              "interval from 0 to 1");
+  }
+  r.skew = t.number("rolling_duration", r.skew, 0, 1);
+  if (const std::string why = readout_problem(r, "rolling_shutter", "rolling_duration");
+      !why.empty()) {
+    t.fail("rolling_duration", why);
+  }
+  return r;
+}
+
 CameraDesc read_camera(TomlReader& t) {
   CameraDesc c;
   auto resolution = t.pair("resolution", {640, 360}, 1, max_dimension);
@@ -46,6 +63,7 @@ CameraDesc read_camera(TomlReader& t) {
     }
     c.projection = p;
   }
+  c.readout = read_readout(t);
   t.finish();
   return c;
 }

@@ -88,12 +88,15 @@ class WheelCoverage final : public ExactCoverage {
       const auto a = circles(t);
       return a[1] - a[2];
     };
-    f_.add(value, w_.hub_color, f_.over_shutter(hub, motion, f_.tolerance) / pixel.area);
-    f_.add(value, w_.rim_color, f_.over_shutter(rim, motion, f_.tolerance) / pixel.area);
+    f_.add(value, w_.hub_color,
+           f_.over_shutter(hub, pixel.delay, motion, f_.tolerance) / pixel.area);
+    f_.add(value, w_.rim_color,
+           f_.over_shutter(rim, pixel.delay, motion, f_.tolerance) / pixel.area);
   }
 
-  // Which spokes can reach a pixel during the exposure: those whose angle, seen from the wheel
-  // centre, comes within `window` of the pixel's, and how far they move across it.
+  // Which spokes can reach a pixel while any line is exposed: those whose angle, seen from the
+  // wheel centre, comes within `window` of the pixel's, and how far they move across it during
+  // one line's exposure.
   struct SpokeReach {
     double pixel_angle, window;
     double crossings;  // for ExactFrame::over_shutter
@@ -102,8 +105,9 @@ class WheelCoverage final : public ExactCoverage {
     const Point2 centre = f_.film.project({w_.center_x, w_.center_y, 0}, f_.open);
     const double s = f_.film.pixels_per_unit();
     const double camera_motion = f_.camera_speed * f_.span() * s;
+    const double camera_sweep = f_.camera_speed * (f_.last_close() - f_.open) * s;
     const double dx = pixel.x + 0.5 - centre.x, dy = centre.y - (pixel.y + 0.5);  // y up
-    const double rho = std::hypot(dx, dy), reach = f_.radius * std::numbers::sqrt2 + camera_motion;
+    const double rho = std::hypot(dx, dy), reach = f_.radius * std::numbers::sqrt2 + camera_sweep;
     // A spoke's farthest points are its outer corners, on the rim's inner circle: for a wide
     // spoke well beyond spoke_outer_x, its distance along the axis.
     if (rho - reach > w_.rim_inner_radius() * s || rho + reach < w_.hub_radius * s) {
@@ -114,7 +118,7 @@ class WheelCoverage final : public ExactCoverage {
         (rho <= reach ? std::numbers::pi : std::asin(std::min(1.0, reach / rho))) +
         std::asin(std::min(1.0, 0.5 * w_.spoke_width * s / nearest));
     const double fastest = std::max(std::abs(w_.angular_speed_at(f_.open, f_.duration)),
-                                    std::abs(w_.angular_speed_at(f_.close, f_.duration)));
+                                    std::abs(w_.angular_speed_at(f_.last_close(), f_.duration)));
     const double motion = fastest * f_.span() * (rho + reach) + camera_motion;
     const double feature = std::min(1.0, w_.spoke_width * s);
     return SpokeReach{std::atan2(dy, dx), window, motion / feature};
@@ -126,27 +130,27 @@ class WheelCoverage final : public ExactCoverage {
     auto spokes = [&](double t) {
       return spoke_area(pixel.box, w_.angle_at(t, f_.duration), r->pixel_angle, r->window, t);
     };
-    const double area = periods_ ? over_periods(spokes, r->crossings)
-                                 : f_.over_shutter(spokes, r->crossings, f_.tolerance);
+    const double area = periods_ ? over_periods(spokes, pixel.delay, r->crossings)
+                                 : f_.over_shutter(spokes, pixel.delay, r->crossings, f_.tolerance);
     f_.add(value, w_.spoke_color, area / pixel.area);
   }
 
   // K whole periods and a remainder r: K + 1 copies of [0, r] and K of [r, period], each to
   // its share of the tolerance.
   template <class Spokes>
-  double over_periods(const Spokes& spokes, double crossings) const {
+  double over_periods(const Spokes& spokes, double delay, double crossings) const {
     const double k = periods_->whole, period = periods_->length;
     const double r = std::max(0.0, 1 - k * period);
     const double head =
-        f_.over_part_of_shutter(spokes, 0, r, crossings, f_.tolerance / (2 * (k + 1)));
+        f_.over_part_of_shutter(spokes, delay, 0, r, crossings, f_.tolerance / (2 * (k + 1)));
     const double tail =
-        f_.over_part_of_shutter(spokes, r, period, crossings, f_.tolerance / (2 * k));
+        f_.over_part_of_shutter(spokes, delay, r, period, crossings, f_.tolerance / (2 * k));
     return (k + 1) * head + k * tail;
   }
 
   FilmFootprint footprint() const override {
     const Point2 a = f_.film.project({w_.center_x, w_.center_y, 0}, f_.open);
-    const Point2 b = f_.film.project({w_.center_x, w_.center_y, 0}, f_.close);
+    const Point2 b = f_.film.project({w_.center_x, w_.center_y, 0}, f_.last_close());
     const Box2 path{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
     return {{.box = path, .radius = w_.radius * f_.film.pixels_per_unit()}};
   }

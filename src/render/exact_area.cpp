@@ -82,10 +82,12 @@ double convex_polygon_box_area(std::span<const Point2> polygon, const Box2& box)
   if (n) clip(true, box.x1, -1);
   if (n) clip(false, box.y0, 1);
   if (n) clip(false, box.y1, -1);
+  // From the box's corner: the clipped polygon lies in the box, so the products stay as small
+  // as the box, and the thin strips of a rolling-shutter pixel keep their digits.
   double twice = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point2& p = a[i];
-    const Point2& q = a[(i + 1) % n];
+    const Point2 p{a[i].x - box.x0, a[i].y - box.y0};
+    const Point2 q{a[(i + 1) % n].x - box.x0, a[(i + 1) % n].y - box.y0};
     twice += p.x * q.y - q.x * p.y;
   }
   return 0.5 * std::abs(twice);

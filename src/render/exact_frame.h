@@ -12,11 +12,14 @@
 
 namespace shutter {
 
-// One pixel as the exact integrator sees it: its index and its box-filter square on the film.
+// One pixel as the exact integrator sees it: its index and its box-filter square on the film,
+// or a part of that square. Under a rolling shutter the part is a thin strip along a readout
+// line, whose exposure opens `delay` seconds after the first line's; 0 for a global shutter.
 struct FilmPixel {
   int x, y;
   Box2 box;
   double area;
+  double delay;
 };
 
 // One frame's exposure as the exact integrator sees it, and the two things every object's
@@ -25,33 +28,40 @@ struct FilmPixel {
 struct ExactFrame {
   const Camera& film;
   const Shutter& shutter;
-  double open, close;   // seconds
+  double open, close;   // seconds: the first readout line's exposure, all of it for a global one
+  double readout;       // seconds from the first line's opening to the last line's
   double duration;      // the animation's, over which speed ramps run
   double radius;        // of the box filter, in pixels
   double tolerance;     // absolute, per pixel and moving part
   double camera_speed;  // world units per second
   Color background;
 
+  // How long one line is exposed.
   double span() const { return close - open; }
+  // When the last line's exposure closes: the end of anything a coverage may sweep.
+  double last_close() const { return close + readout; }
 
-  // ∫ coverage(t) over the exposure, weighted by the shutter's shape. `crossings` is how far
-  // the part moves across the film during the exposure, in units of the smaller of a pixel and
-  // the part's own width: the scale of the kinks in coverage(t). Panels of a quarter of that:
-  // with half, five nodes could straddle an edge's entry and fit a quadratic by chance.
+  // ∫ coverage(t) over the exposure of a pixel whose line opens `delay` after the first,
+  // weighted by the shutter's shape. `crossings` is how far the part moves across the film
+  // during the exposure, in units of the smaller of a pixel and the part's own width: the
+  // scale of the kinks in coverage(t). Panels of a quarter of that: with half, five nodes
+  // could straddle an edge's entry and fit a quadratic by chance.
   template <class Coverage>
-  double over_shutter(Coverage&& coverage, double crossings, double part_tolerance) const {
-    if (shutter.instantaneous()) return coverage(open);
-    return over_part_of_shutter(coverage, 0.0, 1.0, crossings, part_tolerance);
+  double over_shutter(Coverage&& coverage, double delay, double crossings,
+                      double part_tolerance) const {
+    if (shutter.instantaneous()) return coverage(open + delay);
+    return over_part_of_shutter(coverage, delay, 0.0, 1.0, crossings, part_tolerance);
   }
   // The same over [from, to] of the open interval (fractions of it); `crossings` is still the
   // whole exposure's.
   template <class Coverage>
-  double over_part_of_shutter(Coverage&& coverage, double from, double to, double crossings,
-                              double part_tolerance) const {
+  double over_part_of_shutter(Coverage&& coverage, double delay, double from, double to,
+                              double crossings, double part_tolerance) const {
+    const double start = open + delay;
     return integrate_adaptive(
         [&](double x) {
           const double d = shutter.density(x);
-          return d > 0 ? d * coverage(open + x * span()) : 0.0;
+          return d > 0 ? d * coverage(start + x * span()) : 0.0;
         },
         from, to, part_tolerance, panels(crossings * (to - from)));
   }

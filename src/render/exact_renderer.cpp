@@ -1,8 +1,11 @@
 #include "render/exact_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
+#include <numeric>
 #include <vector>
 
 #include "core/error.h"
@@ -76,15 +79,18 @@ struct ExactRenderer::Exposure {
               .shutter = r.shutter_,
               .open = interval.open,
               .close = interval.close,
+              .readout = film.readout_skew() * r.scene_.frame_duration(),
               .duration = r.scene_.duration(),
               .radius = r.radius_,
-              .tolerance = r.tolerance_,
+              // Under a rolling shutter every strip of a pixel is integrated to it, and a
+              // pixel takes tens of strips where edges move.
+              .tolerance = r.tolerance_ / (film.rolling() ? 16 : 1),
               .camera_speed = film.image_speed(),
               .background = r.scene_.background} {
     for (const auto& object : r.scene_.objects) coverages.push_back(object->exact(frame));
   }
   Camera film;
-  Shutter::Interval interval;
+  Shutter::Interval interval;  // the first readout line's
   ExactFrame frame;
   std::vector<std::unique_ptr<ExactCoverage>> coverages;
 };
@@ -114,16 +120,16 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
   const auto exposure = expose(frame);
   const auto& coverages = exposure->coverages;
-  if (const double work = frame_work(coverages, width_, height_, radius_); work > max_frame_work) {
-    char estimate[32];
-    std::snprintf(estimate, sizeof estimate, "%.2g", work);
-    throw InputError(
-        scene_.source + ": frame " + std::to_string(frame) +
-        ": the exact integrator would compute some " + estimate +
-        " areas for it, well over ten minutes of work; lower the resolution, the speed or the "
-        "shutter angle, or render a reference with many samples instead, e.g. "
-        "--pattern sobol --spp 65536");
+  const Camera& film = exposure->film;
+  // Under a rolling shutter, each line of pixels along the readout gets its strips across it.
+  std::vector<int> strips;
+  double evaluations = 1;
+  if (film.rolling()) {
+    const int lines = film.readout_by_rows() ? height_ : width_;
+    for (int line = 0; line < lines; ++line) strips.push_back(readout_strips(*exposure, line));
+    evaluations = 3 * std::accumulate(strips.begin(), strips.end(), 0.0) / lines;
   }
+  refuse_work(frame, frame_work(coverages, width_, height_, radius_) * evaluations);
   meter.scene_built();
 
   Image image(width_, height_);
@@ -132,6 +138,11 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
       for (int px = tile.x0; px < tile.x1; ++px) {
         // One exact pixel can take long where many parts cross it many times.
         abandon_frame_if_stop_requested();
+        if (film.rolling()) {
+          image.at(px, py) =
+              rolled_pixel(*exposure, px, py, strips[film.readout_by_rows() ? py : px]);
+          continue;
+        }
         const FilmPixel pixel = film_pixel(px, py, radius_);
         Color value = scene_.background;
         for (const auto& coverage : coverages) coverage->add(pixel, value);
@@ -141,6 +152,110 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
   });
   meter.finish(stats);
   return image;
+}
+
+void ExactRenderer::refuse_work(std::int64_t frame, double work) const {
+  if (work <= max_frame_work) return;
+  char estimate[32];
+  std::snprintf(estimate, sizeof estimate, "%.2g", work);
+  throw InputError(scene_.source + ": frame " + std::to_string(frame) +
+                   ": the exact integrator would compute some " + estimate +
+                   " areas for it, well over ten minutes of work; lower the resolution, the "
+                   "speed or the shutter angle, or render a reference with many samples "
+                   "instead, e.g. --pattern sobol --spp 65536");
+}
+
+namespace {
+
+// A colour in double precision: the sum of a pixel's strips.
+struct Rgb {
+  double r = 0, g = 0, b = 0;
+};
+Rgb operator+(Rgb a, Rgb b) { return {a.r + b.r, a.g + b.g, a.b + b.b}; }
+Rgb operator-(Rgb a, Rgb b) { return {a.r - b.r, a.g - b.g, a.b - b.b}; }
+double magnitude(Rgb a) { return std::max({std::abs(a.r), std::abs(a.g), std::abs(a.b)}); }
+
+// The readout's lines, and where along the readout a pixel's box lies.
+struct ReadoutAxis {
+  bool rows;  // the delay changes down the film: each line is a row
+  double along(double x, double y) const { return rows ? y : x; }
+  double delay(const Camera& film, double at) const {
+    return rows ? film.readout_delay(0, at) : film.readout_delay(at, 0);
+  }
+};
+
+}  // namespace
+
+// Strips enough to start from that no part moves more than a quarter of a pixel while the
+// readout crosses one: motion is asked over the delay across the box, at the opening, middle
+// and closing of the first line's exposure delayed to this line's, so that a part passing
+// mid-exposure counts.
+int ExactRenderer::readout_strips(const Exposure& exposure, int line) const {
+  const Camera& film = exposure.film;
+  const ReadoutAxis axis{film.readout_by_rows()};
+  const double frame_duration = scene_.frame_duration();
+  const double a = axis.delay(film, line + 0.5 - radius_) * frame_duration;
+  const double b = axis.delay(film, line + 0.5 + radius_) * frame_duration;
+  const double from = std::min(a, b), spread = std::abs(b - a);
+  const Shutter::Interval first = exposure.interval;
+  const int length = axis.rows ? width_ : height_;
+  double fastest = 0;
+  for (int at = 0; at < length; ++at) {
+    const Point2 centre = axis.rows ? Point2{at + 0.5, line + 0.5} : Point2{line + 0.5, at + 0.5};
+    for (const auto& object : scene_.objects) {
+      for (const double t : {first.open, 0.5 * (first.open + first.close), first.close}) {
+        const auto motion =
+            object->film_motion(film, centre, radius_ * std::numbers::sqrt2, t + from,
+                                t + from + spread, scene_.duration());
+        if (motion) fastest = std::max(fastest, motion->fastest);
+      }
+    }
+  }
+  return static_cast<int>(std::clamp(std::ceil(4 * fastest), 1.0, 4096.0));
+}
+
+namespace {
+
+// A strip's value (what it adds to the background) taken at its middle line's delay is off
+// by about the delay across it times how fast an edge inside moves: first order in its width,
+// so the error of two halves is about their difference from the whole. Halving until that
+// difference is within the tolerance follows each moving edge down alone, and leaves the
+// strips without one whole.
+template <class StripValue>
+Rgb refine_strip(const StripValue& value, double lo, double hi, Rgb whole, double tolerance,
+                 int depth) {
+  const double mid = 0.5 * (lo + hi);
+  const Rgb left = value(lo, mid), right = value(mid, hi);
+  if (depth == 0 || magnitude(left + right - whole) <= tolerance) return left + right;
+  return refine_strip(value, lo, mid, left, tolerance, depth - 1) +
+         refine_strip(value, mid, hi, right, tolerance, depth - 1);
+}
+
+}  // namespace
+
+// The pixel's box cut across the readout into strips, each a box whose area every coverage
+// integrates exactly over the exposure opening at the strip's middle delay, and each refined
+// by halving (refine_strip) until its delay's spread no longer matters.
+Color ExactRenderer::rolled_pixel(const Exposure& exposure, int px, int py, int strips) const {
+  const ReadoutAxis axis{exposure.film.readout_by_rows()};
+  const FilmPixel whole = film_pixel(px, py, radius_);
+  auto value = [&](double lo, double hi) {
+    FilmPixel strip = whole;
+    (axis.rows ? strip.box.y0 : strip.box.x0) = lo;
+    (axis.rows ? strip.box.y1 : strip.box.x1) = hi;
+    strip.delay = axis.delay(exposure.film, 0.5 * (lo + hi)) * scene_.frame_duration();
+    Color added{};
+    for (const auto& coverage : exposure.coverages) coverage->add(strip, added);
+    return Rgb{added.r, added.g, added.b};
+  };
+  const double from = axis.along(whole.box.x0, whole.box.y0), step = 2 * radius_ / strips;
+  Rgb sum{};
+  for (int k = 0; k < strips; ++k) {
+    const double lo = from + k * step, hi = k + 1 == strips ? from + 2 * radius_ : lo + step;
+    sum = sum + refine_strip(value, lo, hi, value(lo, hi), tolerance_, 40);
+  }
+  return scene_.background +
+         Color{static_cast<float>(sum.r), static_cast<float>(sum.g), static_cast<float>(sum.b)};
 }
 
 }  // namespace shutter

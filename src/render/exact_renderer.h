@@ -42,6 +42,13 @@ class ExactRenderer final : public FrameIntegrator {
   struct Exposure;
   // The frame's exposure and its objects' coverages; InputError where objects may overlap.
   std::unique_ptr<const Exposure> expose(std::int64_t frame) const;
+  // InputError when the frame's estimated work passes max_frame_work.
+  void refuse_work(std::int64_t frame, double work) const;
+
+  // Under a rolling shutter a pixel's box is integrated across the readout too, strip by
+  // strip, from readout_strips() strips for each line of pixels along the readout.
+  Color rolled_pixel(const Exposure& exposure, int px, int py, int strips) const;
+  int readout_strips(const Exposure& exposure, int line) const;
 
   const Scene& scene_;
   int width_, height_;

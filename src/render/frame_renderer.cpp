@@ -35,7 +35,7 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
   std::optional<PixelMotionField> motion;
   if (follows_motion_)
-    motion.emplace(geometry_.scene(), camera_, traced.interval(), filter_.radius());
+    motion.emplace(geometry_.scene(), camera_, traced.exposure(), filter_.radius());
   Image image(settings_.width, settings_.height);
   for_each_tile(TileGrid(settings_.width, settings_.height), meter,
                 [&](const TileRect& tile, TileCounters& counters) {

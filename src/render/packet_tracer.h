@@ -42,13 +42,19 @@ class PacketTracer {
  public:
   static constexpr std::size_t packet_size = 16;
 
-  PacketTracer(const FrameScene& scene, const Camera& camera, const Shutter& shutter, double open,
-               double close)
+  // `exposure` is the first line's interval and `span` the whole frame's (seconds), the same
+  // interval for a global shutter; `frame_duration` turns the readout's delays into seconds.
+  PacketTracer(const FrameScene& scene, const Camera& camera, const Shutter& shutter,
+               Shutter::Interval exposure, Shutter::Interval span, double frame_duration)
       : scene_(scene),
         camera_(camera),
         shutter_(shutter),
-        open_(open),
-        close_(close),
+        open_(exposure.open),
+        close_(exposure.close),
+        span_open_(span.open),
+        per_span_(span.close > span.open ? 1 / (span.close - span.open) : 0),
+        frame_duration_(frame_duration),
+        rolling_(camera.rolling() && span.close > span.open),
         origin_(ray_origin(scene, camera)) {}
 
   // samples.size() <= packet_size; values receives one value per sample.
@@ -57,16 +63,18 @@ class PacketTracer {
   // Writes the ray of film sample s into lane `lane` of a packet: what trace() sends, and
   // what the bare benchmark loop prepares in advance. Inline: it runs once per sample.
   void prepare(RTCRay16& rays, int lane, const FilmSample& s) const {
-    write_ray(rays, lane, s.x, s.y, warp(s.u));
+    write_ray(rays, lane, s.x, s.y, time_of(s.x, s.y, warp(s.u)));
   }
 
-  // All sixteen lanes at once, in two loops: the shutter's warp (a call for shaped shutters),
-  // then the camera's arithmetic, which without a branch vectorises.
+  // All sixteen lanes at once, in loops: the shutter's warp (a call for shaped shutters), the
+  // times, then the camera's arithmetic, which without a branch vectorises.
   void prepare_packet(std::span<const FilmSample, packet_size> samples, RTCRay16& rays) const {
-    double warped[packet_size];
-    for (std::size_t lane = 0; lane < packet_size; ++lane) warped[lane] = warp(samples[lane].u);
+    RayTime times[packet_size];
     for (std::size_t lane = 0; lane < packet_size; ++lane) {
-      write_ray(rays, static_cast<int>(lane), samples[lane].x, samples[lane].y, warped[lane]);
+      times[lane] = time_of(samples[lane].x, samples[lane].y, warp(samples[lane].u));
+    }
+    for (std::size_t lane = 0; lane < packet_size; ++lane) {
+      write_ray(rays, static_cast<int>(lane), samples[lane].x, samples[lane].y, times[lane]);
     }
   }
 
@@ -94,8 +102,22 @@ class PacketTracer {
     return origin;
   }
 
-  void write_ray(RTCRay16& rays, int lane, double x, double y, double warped) const {
-    const Ray ray = camera_.ray(x, y, open_ + warped * (close_ - open_));
+  // A sample's time: absolute (seconds), for the camera, and in [0, 1] across the frame's
+  // span, for Embree's motion blur.
+  struct RayTime {
+    double seconds, motion;
+  };
+  // A global shutter's time is its warped place in the open interval, in Embree's time too.
+  // Under a rolling shutter the sample's line opens later by its readout delay.
+  RayTime time_of(double x, double y, double warped) const {
+    if (!rolling_) return {open_ + warped * (close_ - open_), warped};
+    const double seconds =
+        open_ + camera_.readout_delay(x, y) * frame_duration_ + warped * (close_ - open_);
+    return {seconds, std::clamp((seconds - span_open_) * per_span_, 0.0, 1.0)};
+  }
+
+  void write_ray(RTCRay16& rays, int lane, double x, double y, RayTime time) const {
+    const Ray ray = camera_.ray(x, y, time.seconds);
     rays.org_x[lane] = static_cast<float>(ray.origin.x - origin_.x);
     rays.org_y[lane] = static_cast<float>(ray.origin.y - origin_.y);
     rays.org_z[lane] = static_cast<float>(ray.origin.z - origin_.z);
@@ -104,7 +126,7 @@ class PacketTracer {
     rays.dir_z[lane] = static_cast<float>(ray.direction.z);
     rays.tnear[lane] = 0.0f;
     rays.tfar[lane] = std::numeric_limits<float>::infinity();
-    rays.time[lane] = static_cast<float>(warped);
+    rays.time[lane] = static_cast<float>(time.motion);
     rays.mask[lane] = ~0u;
     rays.flags[lane] = 0;
     rays.id[lane] = static_cast<unsigned>(lane);
@@ -113,7 +135,10 @@ class PacketTracer {
   const FrameScene& scene_;
   const Camera& camera_;
   const Shutter& shutter_;
-  double open_, close_;
+  double open_, close_;     // the first line's exposure, seconds
+  double span_open_, per_span_;  // the frame's span: its start and 1 / its length
+  double frame_duration_;
+  bool rolling_;
   Vec3 origin_;
 };
 

@@ -47,7 +47,8 @@ std::string SceneGeometry::motion_unsupported(double open, double close) const {
 void SceneGeometry::check_motion(const Shutter& shutter,
                                  const std::vector<std::int64_t>& frames) const {
   for (const std::int64_t frame : frames) {
-    const Shutter::Interval interval = shutter.interval_of(frame, scene_.frame_duration());
+    const Shutter::Interval interval =
+        shutter.span_of(frame, scene_.frame_duration(), scene_.camera.readout.skew);
     if (const std::string why = motion_unsupported(interval.open, interval.close); !why.empty()) {
       throw InputError(why + " (first at frame " + std::to_string(frame) + ")");
     }

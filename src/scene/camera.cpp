@@ -13,6 +13,11 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
       half_height_px_(0.5 * height) {
   // The film spans s = -1 (left, bottom) to +1 (right, top): sx = 2x/width - 1 and
   // sy = 1 - 2y/height.
+  const ReadoutOrder& order = readout_orders().at(desc.readout.order);
+  const double skew = desc.readout.skew;
+  delay_at_corner_ = skew * order.start;
+  delay_per_x_ = skew * order.along_x / width;
+  delay_per_y_ = skew * order.along_y / height;
   const double aspect = static_cast<double>(width) / height;
   const double ds_dx = 2.0 / width, ds_dy = -2.0 / height;
   if (const auto* p = std::get_if<PinholeProjection>(&desc.projection)) {

@@ -37,6 +37,18 @@ class Camera {
   // nullopt for a pinhole camera when either end lies behind the pinhole.
   std::optional<Point2> film_shift(const Vec3& p0, double t0, const Vec3& p1, double t1) const;
 
+  // When the sensor starts exposing film position (x, y): frame intervals after the first
+  // line does, 0 everywhere for a global shutter. Inline and affine, like ray(): every sample
+  // of a rolling-shutter render asks.
+  double readout_delay(double x, double y) const {
+    return delay_at_corner_ + delay_per_x_ * x + delay_per_y_ * y;
+  }
+  bool rolling() const { return delay_per_x_ != 0 || delay_per_y_ != 0; }
+  // The last line's delay: how much later than the first line's the frame's exposure ends.
+  double readout_skew() const { return desc_.readout.skew; }
+  // Whether the delay changes down the film (rows share it) rather than across it (columns).
+  bool readout_by_rows() const { return delay_per_y_ != 0; }
+
   bool orthographic() const { return orthographic_; }
   // How fast the image moves with the camera, in world units per second: the orthographic
   // camera's motion along its view axis changes nothing, and its rays ignore it.
@@ -80,6 +92,7 @@ class Camera {
   // For project(), which the exact integrator calls in its inner loop: half the film in
   // pixels, the orthographic pixels per world unit, and the pinhole basis' inverse squares.
   double half_width_px_, half_height_px_, pixels_per_unit_ = 0;
+  double delay_at_corner_ = 0, delay_per_x_ = 0, delay_per_y_ = 0;  // readout_delay()
   double inverse_right_squared_ = 0, inverse_up_squared_ = 0;
 };
 

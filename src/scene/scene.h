@@ -8,6 +8,7 @@
 
 #include "core/color.h"
 #include "core/vec3.h"
+#include "scene/readout.h"
 #include "scene/scene_object.h"
 
 namespace shutter {
@@ -31,6 +32,7 @@ struct CameraDesc {
   int width = 640;
   int height = 360;
   Vec3 velocity{};  // world units per second; a moving camera translates its rays
+  Readout readout;  // the global shutter unless the scene asks for a rolling one
 };
 
 struct AnimationDesc {

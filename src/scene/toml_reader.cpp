@@ -96,17 +96,18 @@ std::int64_t TomlReader::integer(const std::string& key, std::int64_t fallback, 
 }
 
 std::string TomlReader::choice(const std::string& key, const std::string& fallback,
-                               std::initializer_list<const char*> choices) {
+                               const std::vector<std::string>& choices) {
   const toml::node* n = node(key);
   if (!n) return fallback;
   auto s = n->as_string();
   if (!s) fail_at(n->source(), key, "expected a string");
   std::string list;
-  for (const char* c : choices) {
+  for (const std::string& c : choices) {
     if (s->get() == c) return s->get();
-    list += (list.empty() ? "" : ", ") + std::string("\"") + c + "\"";
+    list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
   }
-  fail_at(n->source(), key, "must be one of " + list + " (got \"" + s->get() + "\")");
+  fail_at(n->source(), key,
+          "must be one of " + list + " (got \"" + s->get() + "\")" + did_you_mean(s->get(), choices));
 }
 
 std::array<double, 3> TomlReader::triple(const std::string& key, const char* what, double min,

@@ -25,7 +25,7 @@ class TomlReader {
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t min,
                        std::int64_t max);
   std::string choice(const std::string& key, const std::string& fallback,
-                     std::initializer_list<const char*> choices);
+                     const std::vector<std::string>& choices);
   Color color(const std::string& key, Color fallback);
   Vec3 vec3(const std::string& key, Vec3 fallback, double limit);
   std::array<double, 2> pair(const std::string& key, std::array<double, 2> fallback, double min,
