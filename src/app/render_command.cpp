@@ -12,6 +12,7 @@
 #include "app/option_checks.h"
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
+#include "app/shutter_curve_file.h"
 #include "app/stop_signals.h"
 #include "app/video_options.h"
 #include "core/error.h"
@@ -41,7 +42,8 @@ struct RenderOptions {
   PatternSpec pattern;
   std::optional<double> shutter_angle;
   std::optional<double> shutter_open, shutter_close;
-  std::string shutter_shape = "box";
+  std::optional<std::string> shutter_shape;
+  std::string shutter_curve;
   double shutter_ramp = 0.25;
   std::optional<std::string> rolling_shutter;
   std::optional<double> rolling_duration;
@@ -91,16 +93,27 @@ nlohmann::json frame_json(const FrameRecord& r) {
           {"samples_per_second", r.render.seconds > 0 ? r.render.samples / r.render.seconds : 0}};
 }
 
+// When the shutter opens and closes, and how it passes light meanwhile: --shutter-curve, else
+// --shutter-shape, else the scene's shutter_curve, else the box.
 Shutter render_shutter(const RenderOptions& o, const Scene& scene) {
-  const ShutterShape shape = shutter_shapes().at(o.shutter_shape).shape;
+  double open = 0, close = scene.animation.shutter_angle / 360;
   if (o.shutter_open || o.shutter_close) {
     if (o.shutter_angle) throw InputError("give --shutter-angle or --shutter-open/--shutter-close");
-    const double open = o.shutter_open.value_or(0), close = o.shutter_close.value_or(open);
+    open = o.shutter_open.value_or(0);
+    close = o.shutter_close.value_or(open);
     if (close < open) throw InputError("--shutter-close must not come before --shutter-open");
-    return Shutter(open, close, shape, o.shutter_ramp);
+  } else if (o.shutter_angle) {
+    close = *o.shutter_angle / 360;
   }
-  const double angle = o.shutter_angle.value_or(scene.animation.shutter_angle);
-  return Shutter(0, angle / 360, shape, o.shutter_ramp);
+  if (!o.shutter_curve.empty()) {
+    if (o.shutter_shape) throw InputError("give --shutter-shape or --shutter-curve, not both");
+    return Shutter(open, close, read_shutter_curve(o.shutter_curve));
+  }
+  if (!o.shutter_shape && !scene.animation.shutter_curve.empty()) {
+    return Shutter(open, close, ShutterCurve(curve_points(scene.animation.shutter_curve)));
+  }
+  return Shutter(open, close, shutter_shapes().at(o.shutter_shape.value_or("box")).shape,
+                 o.shutter_ramp);
 }
 
 // The scene's readout, or the command line's in its place: each option replaces its half, and
@@ -210,7 +223,7 @@ void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threa
                          : nlohmann::json()},
       {"shutter_open", s.shutter.open()},
       {"shutter_close", s.shutter.close()},
-      {"shutter_shape", o.shutter_shape},
+      {"shutter_shape", s.shutter.curved() ? "curve" : o.shutter_shape.value_or("box")},
       {"rolling_shutter", setup.geometry.scene().camera.readout.order},
       {"rolling_duration", setup.geometry.scene().camera.readout.skew},
       {"filter", setup.filter.name()},
@@ -327,9 +340,13 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shutter-close", o->shutter_close,
                   "When it closes (may reach beyond the frame interval; alone: it opens at 0)")
       ->check(number_in(-4.0, 4.0));
-  cmd->add_option("--shutter-shape", o->shutter_shape, "Shutter shape. " + shutter_shapes().help())
-      ->check(CLI::IsMember(shutter_shapes().names()))
-      ->capture_default_str();
+  cmd->add_option("--shutter-shape", o->shutter_shape,
+                  "Shutter shape (default: box, or the scene's shutter_curve). " +
+                      shutter_shapes().help())
+      ->check(CLI::IsMember(shutter_shapes().names()));
+  cmd->add_option("--shutter-curve", o->shutter_curve,
+                  "A measured shutter curve instead of a shape: a CSV file of tau,weight lines, "
+                  "tau rising from 0 (opening) to 1 (closing), weights piecewise linear between");
   cmd->add_option("--shutter-ramp", o->shutter_ramp,
                   "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
       ->capture_default_str();

@@ -54,7 +54,17 @@ Shutter::Shutter(double open, double close, ShutterShape shape, double ramp)
   }
 }
 
+Shutter::Shutter(double open, double close, ShutterCurve curve)
+    : open_(open), close_(close), shape_(ShutterShape::Curve), ramp_(0) {
+  if (curve.constant()) {
+    shape_ = ShutterShape::Box;
+  } else {
+    curve_ = std::move(curve);
+  }
+}
+
 double Shutter::shaped_warp(double tau) const {
+  if (shape_ == ShutterShape::Curve) return curve_->warp(tau);
   if (shape_ == ShutterShape::Gaussian) {
     const double lo = normal_cdf(-gaussian_reach), hi = normal_cdf(gaussian_reach);
     const double z = normal_quantile(lo + tau * (hi - lo));
@@ -69,6 +79,7 @@ double Shutter::shaped_warp(double tau) const {
 
 double Shutter::density(double x) const {
   if (x < 0 || x > 1) return 0;
+  if (shape_ == ShutterShape::Curve) return curve_->density(x);
   if (shape_ == ShutterShape::Gaussian) {
     const double z = (x - 0.5) * 2 * gaussian_reach;
     const double mass = normal_cdf(gaussian_reach) - normal_cdf(-gaussian_reach);

@@ -1,10 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/named_table.h"
+#include "filter/shutter_curve.h"
 
 namespace shutter {
 
@@ -21,18 +23,22 @@ enum class ShutterShape {
   Tent,       // rises linearly to the middle and falls again
   Gaussian,   // a Gaussian of σ = (close − open)/6, truncated at ±3σ
   Trapezoid,  // linear opening and closing ramps of `ramp` of the interval each
+  Curve,      // a measured curve (filter/shutter_curve.h)
 };
 
 class Shutter {
  public:
   static Shutter from_angle(double degrees) { return Shutter(0.0, degrees / 360.0); }
   Shutter(double open, double close, ShutterShape shape = ShutterShape::Box, double ramp = 0.25);
+  // A measured curve; one of constant weight is the box shape, bit for bit.
+  Shutter(double open, double close, ShutterCurve curve);
 
   double open() const { return open_; }
   double close() const { return close_; }
   bool instantaneous() const { return close_ <= open_; }
-  // Whether every open instant counts the same: the box, and a trapezoid without ramps.
-  bool uniform() const { return shape_ != ShutterShape::Gaussian && ramp_ == 0; }
+  // Whether every open instant counts the same: the box.
+  bool uniform() const { return shape_ == ShutterShape::Box; }
+  bool curved() const { return shape_ == ShutterShape::Curve; }
 
   // Where in [0, 1] of the open interval a pattern's t falls after importance mapping. Every
   // sample asks, and the box shape (the default) needs no mapping: that case is inline.
@@ -70,6 +76,7 @@ class Shutter {
   double close_;
   ShutterShape shape_;
   double ramp_;  // Box is a trapezoid with ramp 0, Tent with ramp 1/2
+  std::optional<ShutterCurve> curve_;  // Curve only
 };
 
 struct ShutterShapeEntry {

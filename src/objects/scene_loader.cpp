@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "filter/shutter_curve.h"
 #include "objects/object_kinds.h"
 #include "scene/scene_limits.h"
 #include "scene/scene_text_guard.h"
@@ -73,6 +74,13 @@ AnimationDesc read_animation(TomlReader& t) {
   a.fps = t.number("fps", a.fps, 0.001, 1000);
   a.frames = static_cast<int>(t.integer("frames", a.frames, 1, max_frames));
   a.shutter_angle = t.number("shutter_angle", a.shutter_angle, 0, 360);
+  a.shutter_curve = t.pairs("shutter_curve", max_curve_points);
+  if (!a.shutter_curve.empty()) {
+    if (const auto problem = ShutterCurve::problem(curve_points(a.shutter_curve))) {
+      t.fail_element("shutter_curve", std::min(problem->point, a.shutter_curve.size() - 1),
+                     problem->message);
+    }
+  }
   t.finish();
   return a;
 }

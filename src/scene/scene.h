@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -39,6 +40,8 @@ struct AnimationDesc {
   double fps = 24;
   int frames = 24;
   double shutter_angle = 0;  // degrees, the default the CLI can override
+  // [tau, weight] points of a measured shutter curve (filter/shutter_curve.h), or none.
+  std::vector<std::array<double, 2>> shutter_curve;
 };
 
 // A scene file's content: the camera, the animation, and the objects in the order the loader

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -145,6 +146,35 @@ std::array<double, 2> TomlReader::pair(const std::string& key, std::array<double
   auto a = n->as_array();
   if (!a || a->size() != 2) fail_at(n->source(), key, "expected two numbers [a, b]");
   return {element(*a->get(0), key, min, max), element(*a->get(1), key, min, max)};
+}
+
+std::vector<std::array<double, 2>> TomlReader::pairs(const std::string& key,
+                                                     std::size_t max_count) {
+  std::vector<std::array<double, 2>> out;
+  const toml::node* n = node(key);
+  if (!n) return out;
+  auto a = n->as_array();
+  if (!a) fail_at(n->source(), key, "expected an array of pairs [[a, b], ...]");
+  if (a->size() > max_count) {
+    fail_at(n->source(), key, "at most " + std::to_string(max_count) + " pairs");
+  }
+  const double any = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string at = key + "[" + std::to_string(i) + "]";
+    auto p = a->get(i)->as_array();
+    if (!p || p->size() != 2) fail_at(a->get(i)->source(), at, "expected two numbers [a, b]");
+    out.push_back({element(*p->get(0), at, -any, any), element(*p->get(1), at, -any, any)});
+  }
+  return out;
+}
+
+void TomlReader::fail_element(const std::string& key, std::size_t index,
+                              const std::string& message) const {
+  const toml::node* n = table_.get(key);
+  const toml::array* a = n ? n->as_array() : nullptr;
+  const std::string at = key + "[" + std::to_string(index) + "]";
+  if (a && index < a->size()) fail_at(a->get(index)->source(), at, message);
+  fail(key, message);
 }
 
 std::optional<TomlReader> TomlReader::table(const std::string& key) {

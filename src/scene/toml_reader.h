@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 #include <toml++/toml.h>
 
 #include "core/color.h"
@@ -31,6 +32,9 @@ class TomlReader {
   std::array<double, 2> pair(const std::string& key, std::array<double, 2> fallback, double min,
                              double max);
 
+  // An array of [a, b] pairs of finite numbers, at most max_count; empty when the key is absent.
+  std::vector<std::array<double, 2>> pairs(const std::string& key, std::size_t max_count);
+
   std::optional<TomlReader> table(const std::string& key);
   // The tables of an array of tables ([[key]] in TOML); empty when the key is absent.
   std::vector<TomlReader> tables(const std::string& key);
@@ -42,6 +46,9 @@ class TomlReader {
 
   // An error located at `key` (or at the table itself when the key is absent).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  // An error located at element `index` of the array at `key`, and named key[index].
+  [[noreturn]] void fail_element(const std::string& key, std::size_t index,
+                                 const std::string& message) const;
 
  private:
   const toml::node* node(const std::string& key);
