@@ -144,10 +144,9 @@ TEST(RollingShutter, AMovingPicketLeansByThePredictedSkew) {
   const double speed = 0.6, skew = 0.75, pixels_per_unit = 40;
   const Scene scene = rolled(moving_picket(speed), "top-to-bottom", skew);
   const double predicted = speed * pixels_per_unit * skew / 24 / scene.camera.height;
-  for (const Render& r :
-       {Render{.spp = 64, .shutter = Shutter::from_angle(0)},
-        Render{.integrator = "exact", .shutter = Shutter::from_angle(0)},
-        Render{.integrator = "exact", .shutter = Shutter::from_angle(180)}}) {
+  for (const Render& r : {Render{.spp = 64, .shutter = Shutter::from_angle(0)},
+                          Render{.integrator = "exact", .shutter = Shutter::from_angle(0)},
+                          Render{.integrator = "exact", .shutter = Shutter::from_angle(180)}}) {
     const Image image = render_frame(scene, 1, r);
     EXPECT_NEAR(lean(image), predicted, 0.01 * predicted) << r.integrator;
     EXPECT_NEAR(lean(render_frame(rolled(scene, "bottom-to-top", skew), 1, r)), -predicted,
@@ -167,10 +166,12 @@ TEST(RollingShutter, AColumnReadoutStretchesAPicketMovingWithIt) {
   const double width = 0.4 * pixels_per_unit;
   const Render instant{.integrator = "exact", .shutter = Shutter::from_angle(0)};
   const int row = scene.camera.height / 2;
-  EXPECT_NEAR(row_coverage(render_frame(rolled(scene, "left-to-right", skew), 1, instant), row).width,
-              width / (1 - k), 1e-3);
-  EXPECT_NEAR(row_coverage(render_frame(rolled(scene, "right-to-left", skew), 1, instant), row).width,
-              width / (1 + k), 1e-3);
+  EXPECT_NEAR(
+      row_coverage(render_frame(rolled(scene, "left-to-right", skew), 1, instant), row).width,
+      width / (1 - k), 1e-3);
+  EXPECT_NEAR(
+      row_coverage(render_frame(rolled(scene, "right-to-left", skew), 1, instant), row).width,
+      width / (1 + k), 1e-3);
 }
 
 // The exact reference under a rolling shutter integrates each pixel's box over y (or x) too:
@@ -211,8 +212,8 @@ TEST(RollingShutter, TheRefinersFollowTheReadout) {
   const Scene scene = rolled(testing::wheel_scene(5.5), "top-to-bottom", 1);
   const Shutter instant = Shutter::from_angle(0);
   const Image exact = render_frame(scene, 3, {.integrator = "exact", .shutter = instant});
-  const Image global = render_frame(testing::wheel_scene(5.5), 3,
-                                    {.integrator = "exact", .shutter = instant});
+  const Image global =
+      render_frame(testing::wheel_scene(5.5), 3, {.integrator = "exact", .shutter = instant});
   for (const std::string refiner : {"corners", "progressive"}) {
     const Image refined =
         render_frame(scene, 3, {.integrator = "adaptive", .shutter = instant, .refiner = refiner});
@@ -235,16 +236,18 @@ TEST(RollingShutter, BadReadoutsAreInputErrorsNamingTheKey) {
                               " -o " + dir / "x.png",
                           "b.toml:2:19: camera.rolling_shutter: needs rolling_duration");
   testing::expect_refused(
-      "render " + scene_with("c.toml", "rolling_shutter = \"top-to-bottom\"\nrolling_duration = 1.5") +
+      "render " +
+          scene_with("c.toml", "rolling_shutter = \"top-to-bottom\"\nrolling_duration = 1.5") +
           " -o " + dir / "x.png",
       "camera.rolling_duration");
-  testing::expect_refused("render " + scene_with("d.toml", "rolling_duration = 0.5") + " -o " +
-                              dir / "x.png",
-                          "rolling_duration needs rolling_shutter");
+  testing::expect_refused(
+      "render " + scene_with("d.toml", "rolling_duration = 0.5") + " -o " + dir / "x.png",
+      "rolling_duration needs rolling_shutter");
   testing::expect_refused("render " + wheel + " --rolling-duration 0.5 -o " + dir / "x.png",
                           "--rolling-duration needs --rolling-shutter");
-  testing::expect_refused("render " + wheel + " --rolling-shutter top-to-bottom -o " + dir / "x.png",
-                          "needs --rolling-duration");
+  testing::expect_refused(
+      "render " + wheel + " --rolling-shutter top-to-bottom -o " + dir / "x.png",
+      "needs --rolling-duration");
   testing::expect_refused("render " + wheel + " --rolling-shutter sideways -o " + dir / "x.png",
                           "--rolling-shutter");
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));

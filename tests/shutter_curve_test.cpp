@@ -17,7 +17,9 @@
 namespace shutter {
 namespace {
 
-ShutterCurve curve_of(std::vector<CurvePoint> points) { return ShutterCurve(std::move(points)); }
+ShutterCurve curve_of(std::vector<CurvePoint> points) {
+  return ShutterCurve(std::move(points));
+}
 
 Image sobol_frame(const Scene& scene, const Shutter& shutter, int spp = 64) {
   EmbreeDevice device;
@@ -106,9 +108,9 @@ TEST(ShutterCurve, BadCurvesAreInputErrorsNamingTheLine) {
       {"# only a comment\n", "at least two points"},
   };
   for (const auto& [text, says] : bad) {
-    testing::expect_refused("render " + wheel + " --shutter-curve " + csv("n.csv", text) +
-                                " -o " + dir / "x.png",
-                            says);
+    testing::expect_refused(
+        "render " + wheel + " --shutter-curve " + csv("n.csv", text) + " -o " + dir / "x.png",
+        says);
   }
   std::ofstream(dir / "s.toml") << "[animation]\nshutter_angle = 180\n"
                                    "shutter_curve = [[0, 0], [0.5, 1], [0.5, 1], [1, 0]]\n"
@@ -131,8 +133,10 @@ TEST(ShutterCurve, TheScenesCurveGivesWayToTheCommandLine) {
                                    "[[wheel]]\nspeed = 2\n";
   const std::string render = "render " + dir / "s.toml" + " -q --spp 4 ";
   ASSERT_EQ(testing::run_shutter(render + "-o " + dir / "curve_%d.exr").status, 0);
-  ASSERT_EQ(testing::run_shutter(render + "--shutter-shape tent -o " + dir / "tent_%d.exr").status, 0);
-  ASSERT_EQ(testing::run_shutter(render + "--shutter-shape box -o " + dir / "box_%d.exr").status, 0);
+  ASSERT_EQ(testing::run_shutter(render + "--shutter-shape tent -o " + dir / "tent_%d.exr").status,
+            0);
+  ASSERT_EQ(testing::run_shutter(render + "--shutter-shape box -o " + dir / "box_%d.exr").status,
+            0);
   EXPECT_EQ(testing::read_file(dir / "curve_0.exr"), testing::read_file(dir / "tent_0.exr"));
   EXPECT_NE(testing::read_file(dir / "curve_0.exr"), testing::read_file(dir / "box_0.exr"));
 }

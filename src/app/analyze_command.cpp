@@ -177,6 +177,7 @@ void add_analyze_command(CLI::App& app, CommandAction& action) {
   fence->add_option("--first-frame", o->first_frame, "Frame number of the first input frame");
   fence->add_option("--csv", o->csv, "Also write the table as CSV");
   fence->callback([&action, o] { action = [o] { run_fence(*o); }; });
+  add_analyze_propeller(*cmd, action);
 }
 
 }  // namespace shutter

@@ -12,6 +12,7 @@
 #include "app/option_checks.h"
 #include "app/pattern_options.h"
 #include "app/progress_line.h"
+#include "app/readout_options.h"
 #include "app/shutter_curve_file.h"
 #include "app/stop_signals.h"
 #include "app/video_options.h"
@@ -45,8 +46,7 @@ struct RenderOptions {
   std::optional<std::string> shutter_shape;
   std::string shutter_curve;
   double shutter_ramp = 0.25;
-  std::optional<std::string> rolling_shutter;
-  std::optional<double> rolling_duration;
+  ReadoutOptions readout;
   std::string integrator = "pattern";
   double tolerance = 1e-5;
   std::string filter = "box";
@@ -114,26 +114,6 @@ Shutter render_shutter(const RenderOptions& o, const Scene& scene) {
   }
   return Shutter(open, close, shutter_shapes().at(o.shutter_shape.value_or("box")).shape,
                  o.shutter_ramp);
-}
-
-// The scene's readout, or the command line's in its place: each option replaces its half, and
-// a rolling order needs a skew from one or the other.
-void apply_readout_options(const RenderOptions& o, Scene& scene) {
-  Readout& r = scene.camera.readout;
-  if (o.rolling_shutter) {
-    if (*o.rolling_shutter != "none" && r.order == "none" && !o.rolling_duration) {
-      throw InputError("--rolling-shutter " + *o.rolling_shutter +
-                       " needs --rolling-duration, the readout's share of the frame interval "
-                       "from 0 to 1");
-    }
-    r.order = *o.rolling_shutter;
-    if (r.order == "none") r.skew = 0;
-  }
-  if (o.rolling_duration) r.skew = *o.rolling_duration;
-  if (const std::string why = readout_problem(r, "--rolling-shutter", "--rolling-duration");
-      !why.empty()) {
-    throw InputError(scene.source + ": " + why);
-  }
 }
 
 // The frames of the range, less those already complete on disk when resuming. Files appear only
@@ -272,7 +252,7 @@ void run_render(const RenderOptions& o) {
   catch_stop_signals();
   check_outputs(o);
   Scene scene = load_scene(o.scene);
-  apply_readout_options(o, scene);
+  apply_readout_options(o.readout, scene);
   const RenderSettings settings = render_settings(o, scene);
   const std::vector<std::int64_t> frames =
       frames_to_render(o, parse_frame_range(o.frames, scene.animation.frames), settings);
@@ -340,9 +320,9 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shutter-close", o->shutter_close,
                   "When it closes (may reach beyond the frame interval; alone: it opens at 0)")
       ->check(number_in(-4.0, 4.0));
-  cmd->add_option("--shutter-shape", o->shutter_shape,
-                  "Shutter shape (default: box, or the scene's shutter_curve). " +
-                      shutter_shapes().help())
+  cmd->add_option(
+         "--shutter-shape", o->shutter_shape,
+         "Shutter shape (default: box, or the scene's shutter_curve). " + shutter_shapes().help())
       ->check(CLI::IsMember(shutter_shapes().names()));
   cmd->add_option("--shutter-curve", o->shutter_curve,
                   "A measured shutter curve instead of a shape: a CSV file of tau,weight lines, "
@@ -350,14 +330,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shutter-ramp", o->shutter_ramp,
                   "trapezoid: each ramp's share of the open interval, in (0, 0.5]")
       ->capture_default_str();
-  cmd->add_option("--rolling-shutter", o->rolling_shutter,
-                  "The order in which lines start their exposure (default: the scene's, else "
-                  "none). " + readout_orders().help())
-      ->check(CLI::IsMember(readout_orders().names()));
-  cmd->add_option("--rolling-duration", o->rolling_duration,
-                  "Rolling shutter: from the first line's opening to one past the last's, as a "
-                  "fraction of the frame interval (default: the scene's)")
-      ->check(number_in(0.0, 1.0));
+  add_readout_options(*cmd, o->readout);
   cmd->add_option("--integrator", o->integrator, integrators().help())
       ->check(CLI::IsMember(integrators().names()))
       ->capture_default_str();

@@ -75,7 +75,7 @@ class Shutter {
   double open_;
   double close_;
   ShutterShape shape_;
-  double ramp_;  // Box is a trapezoid with ramp 0, Tent with ramp 1/2
+  double ramp_;                        // Box is a trapezoid with ramp 0, Tent with ramp 1/2
   std::optional<ShutterCurve> curve_;  // Curve only
 };
 

@@ -48,9 +48,8 @@ ShutterCurve::ShutterCurve(std::vector<CurvePoint> points) : points_(std::move(p
 }
 
 bool ShutterCurve::constant() const {
-  return std::ranges::all_of(points_, [&](const CurvePoint& p) {
-    return p.weight == points_.front().weight;
-  });
+  return std::ranges::all_of(
+      points_, [&](const CurvePoint& p) { return p.weight == points_.front().weight; });
 }
 
 double ShutterCurve::warp(double u) const {

@@ -21,8 +21,9 @@ Readout read_readout(TomlReader& t) {
   Readout r;
   r.order = t.choice("rolling_shutter", r.order, readout_orders().names());
   if (r.order != "none" && !t.has("rolling_duration")) {
-    t.fail("rolling_shutter", "needs rolling_duration, the readout's share of the frame "
-                              "interval from 0 to 1");
+    t.fail("rolling_shutter",
+           "needs rolling_duration, the readout's share of the frame "
+           "interval from 0 to 1");
   }
   r.skew = t.number("rolling_duration", r.skew, 0, 1);
   if (const std::string why = readout_problem(r, "rolling_shutter", "rolling_duration");

@@ -89,9 +89,10 @@ Wheel Wheel::read(TomlReader& t) {
   w.center_x = center[0];
   w.center_y = center[1];
   w.radius = t.number("radius", w.radius, 1e-6, world_limit);
-  w.rim_width = t.number("rim_width", w.rim_width, 1e-9, world_limit);
+  // 0 leaves the part out: a rimless wheel is a propeller, its spokes the blades.
+  w.rim_width = t.number("rim_width", w.rim_width, 0, world_limit);
   if (w.rim_width >= w.radius) t.fail("rim_width", "must be less than radius");
-  w.hub_radius = t.number("hub_radius", w.hub_radius, 1e-9, world_limit);
+  w.hub_radius = t.number("hub_radius", w.hub_radius, 0, world_limit);
   w.spokes = static_cast<int>(t.integer("spokes", w.spokes, 1, 1024));
   w.spoke_width = t.number("spoke_width", w.spoke_width, 1e-9, world_limit);
   if (w.spoke_width >= 2 * w.rim_inner_radius()) {
@@ -101,9 +102,12 @@ Wheel Wheel::read(TomlReader& t) {
     t.fail("hub_radius", "leaves no room for spokes between the hub and the rim");
   }
   // Neighbouring spokes meet first at the hub; keep them apart so no two parts overlap.
-  if (w.spokes >= 3 &&
-      0.5 * w.spoke_width >= w.hub_radius * std::tan(std::numbers::pi / w.spokes)) {
-    t.fail("spoke_width", "is too wide: neighbouring spokes would overlap at the hub");
+  const double smallest_hub = 0.5 * w.spoke_width / std::tan(std::numbers::pi / w.spokes);
+  if (w.spokes >= 3 && w.hub_radius <= smallest_hub) {
+    t.fail("spoke_width",
+           "is too wide: neighbouring spokes would overlap at the hub (a hub_radius "
+           "over " +
+               std::to_string(smallest_hub) + " keeps them apart)");
   }
   w.rim_color = t.color("rim_color", w.rim_color);
   w.spoke_color = t.color("spoke_color", w.spoke_color);
@@ -162,7 +166,9 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
                center_y + hub_radius * std::sin(i * step), 0);
     hub.triangle(0, 1 + i, 1 + (i + 1) % circle_segments);
   }
-  builder.add_static(hub, builder.add_part({.name = label + ".hub", .color = hub_color}));
+  if (hub_radius > 0) {
+    builder.add_static(hub, builder.add_part({.name = label + ".hub", .color = hub_color}));
+  }
 
   // Rim: an annulus between the inner and outer circles, also rotation-invariant.
   Mesh rim;
@@ -175,7 +181,9 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
     rim.triangle(a, a + 1, b + 1);
     rim.triangle(a, b + 1, b);
   }
-  builder.add_static(rim, builder.add_part({.name = label + ".rim", .color = rim_color}));
+  if (rim_width > 0) {
+    builder.add_static(rim, builder.add_part({.name = label + ".rim", .color = rim_color}));
+  }
 
   // Spokes in object space around the origin; each frame's instance turns and places them.
   Mesh spoke_mesh;

@@ -171,9 +171,15 @@ namespace {
 struct Rgb {
   double r = 0, g = 0, b = 0;
 };
-Rgb operator+(Rgb a, Rgb b) { return {a.r + b.r, a.g + b.g, a.b + b.b}; }
-Rgb operator-(Rgb a, Rgb b) { return {a.r - b.r, a.g - b.g, a.b - b.b}; }
-double magnitude(Rgb a) { return std::max({std::abs(a.r), std::abs(a.g), std::abs(a.b)}); }
+Rgb operator+(Rgb a, Rgb b) {
+  return {a.r + b.r, a.g + b.g, a.b + b.b};
+}
+Rgb operator-(Rgb a, Rgb b) {
+  return {a.r - b.r, a.g - b.g, a.b - b.b};
+}
+double magnitude(Rgb a) {
+  return std::max({std::abs(a.r), std::abs(a.g), std::abs(a.b)});
+}
 
 // The readout's lines, and where along the readout a pixel's box lies.
 struct ReadoutAxis {
@@ -204,9 +210,8 @@ int ExactRenderer::readout_strips(const Exposure& exposure, int line) const {
     const Point2 centre = axis.rows ? Point2{at + 0.5, line + 0.5} : Point2{line + 0.5, at + 0.5};
     for (const auto& object : scene_.objects) {
       for (const double t : {first.open, 0.5 * (first.open + first.close), first.close}) {
-        const auto motion =
-            object->film_motion(film, centre, radius_ * std::numbers::sqrt2, t + from,
-                                t + from + spread, scene_.duration());
+        const auto motion = object->film_motion(film, centre, radius_ * std::numbers::sqrt2,
+                                                t + from, t + from + spread, scene_.duration());
         if (motion) fastest = std::max(fastest, motion->fastest);
       }
     }

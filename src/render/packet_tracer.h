@@ -135,7 +135,7 @@ class PacketTracer {
   const FrameScene& scene_;
   const Camera& camera_;
   const Shutter& shutter_;
-  double open_, close_;     // the first line's exposure, seconds
+  double open_, close_;          // the first line's exposure, seconds
   double span_open_, per_span_;  // the frame's span: its start and 1 / its length
   double frame_duration_;
   bool rolling_;

@@ -107,8 +107,9 @@ std::string TomlReader::choice(const std::string& key, const std::string& fallba
     if (s->get() == c) return s->get();
     list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
   }
-  fail_at(n->source(), key,
-          "must be one of " + list + " (got \"" + s->get() + "\")" + did_you_mean(s->get(), choices));
+  fail_at(
+      n->source(), key,
+      "must be one of " + list + " (got \"" + s->get() + "\")" + did_you_mean(s->get(), choices));
 }
 
 std::array<double, 3> TomlReader::triple(const std::string& key, const char* what, double min,
