@@ -9,11 +9,14 @@
 #   wagon_wheel_speed.png         apparent against true speed, measured on those renders
 #   wagon_wheel_contrast.png      how visible the spokes stay, against the shutters' transfer
 #   picket_fence_demo.mp4         the picket fence, the same four ways
+#   propeller_demo.mp4            a propeller filmed by a phone's rolling shutter: a global
+#                                 shutter; the rolling one, instantaneous (bent, broken
+#                                 blades); the rolling one open for 180°
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
 step=0
-steps=15
+steps=20
 say() {  # what the next step does
   step=$((step + 1))
   printf '[%2d/%d %3ds] %s\n' "$step" "$steps" "$((SECONDS - start))" "$*" >&2
@@ -91,5 +94,28 @@ for method in instantaneous regular sobol tent; do
   "$shutter" analyze fence "$work/fence_$method.mkv" --window "$fence_window" --period 12 \
     --csv "videos/picket_fence_$method.csv" | tail -1 | sed "s/^/picket fence, $method: /"
 done
+# The propeller at 2460 rpm through a rolling shutter reading rows top to bottom in 3/4 of a
+# frame: its straight blades, each row seen a little later than the one above.
+propeller=scenes/propeller.toml
+small_panel=(--resolution 480x270 -q --spp 16)
+say "rendering $propeller: a global shutter, instantaneous"
+"$shutter" render "$propeller" "${small_panel[@]}" --rolling-shutter none \
+  -o "$work/propeller_global.mkv"
+say "rendering $propeller: the rolling shutter, instantaneous"
+"$shutter" render "$propeller" "${small_panel[@]}" -o "$work/propeller_rolling.mkv"
+say "rendering $propeller: the rolling shutter open for 180°"
+"$shutter" render "$propeller" "${small_panel[@]}" --shutter-angle 180 \
+  -o "$work/propeller_rolling_180.mkv"
+say "encoding videos/propeller_demo.mp4"
+"$shutter" montage "$work/propeller_global.mkv" "$work/propeller_rolling.mkv" \
+  "$work/propeller_rolling_180.mkv" --crf 24 "${small[@]}" \
+  --label "global shutter, instantaneous" \
+  --label "rolling shutter, rows top to bottom in 3/4 frame" \
+  --label "the same rolling shutter, open 180 deg" -o videos/propeller_demo.mp4
+say "measuring the blades' bend against the rolling-shutter prediction"
+"$shutter" analyze propeller "$work/propeller_rolling.mkv" --scene "$propeller" \
+  --csv videos/propeller_rolling.csv | tail -1 | sed "s/^/propeller, rolling: /"
+"$shutter" analyze propeller "$work/propeller_global.mkv" --scene "$propeller" \
+  --rolling-shutter none | tail -1 | sed "s/^/propeller, global (against a global prediction): /"
 echo "made in $((SECONDS - start)) s, in videos/ (the lossless renders are in $work/):"
 ls -l videos/ | awk 'NR > 1 { printf "  %-36s %6.1f MB\n", $9, $5 / 1e6 }'

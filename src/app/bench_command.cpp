@@ -145,6 +145,7 @@ void run_bench(const BenchOptions& o) {
                                   static_cast<std::size_t>(threads));
   if (o.efficiency) return run_efficiency_bench(o);
   if (o.against_pbrt) return run_pbrt_comparison(o);
+  if (o.rolling) return run_rolling_bench(o);
   run_matrix(o, threads);
 }
 
@@ -163,6 +164,9 @@ void add_bench_command(CLI::App& app, CommandAction& action) {
                 "Instead: the renderer against a bare Embree packet loop, phases and memory");
   cmd->add_flag("--against-pbrt", o->against_pbrt,
                 "Instead: time to pbrt-v3's errors on scenes/benchmark_wheel.toml");
+  cmd->add_flag("--rolling", o->rolling,
+                "Instead: rolling shutters' time per frame against the global one, and their "
+                "errors");
   cmd->add_option("--scenes", o->scenes_dir, "Folder of the scenes")->capture_default_str();
   cmd->add_option("--cache", o->cache, "Folder for cached stochastic references")
       ->capture_default_str();

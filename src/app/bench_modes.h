@@ -10,6 +10,7 @@ struct BenchOptions {
   bool full = false;
   bool efficiency = false;
   bool against_pbrt = false;
+  bool rolling = false;
   std::string scenes_dir = "scenes";
   std::string cache = "bench-cache";
   int threads = 0;
@@ -24,5 +25,9 @@ void run_efficiency_bench(const BenchOptions& options);
 // `shutter bench --against-pbrt`: the time shutter needs to reach pbrt-v3's errors on the
 // benchmark wheel, and the ratio to pbrt's times.
 void run_pbrt_comparison(const BenchOptions& options);
+
+// `shutter bench --rolling`: time per frame under rolling shutters against the global one at
+// equal samples, and each readout's RMSE against its own exact reference.
+void run_rolling_bench(const BenchOptions& options);
 
 }  // namespace shutter

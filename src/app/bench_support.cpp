@@ -10,9 +10,9 @@
 #include "analysis/image_metrics.h"
 #include "core/error.h"
 #include "io/image_file.h"
+#include "objects/scene_loader.h"
 #include "render/exact_renderer.h"
 #include "render/integrator_registry.h"
-#include "objects/scene_loader.h"
 
 namespace shutter {
 
@@ -21,13 +21,16 @@ namespace {
 constexpr int stochastic_reference_spp = 65536;
 
 std::string reference_path(const std::string& cache_dir, const std::string& name,
-                           const RenderSettings& s, std::int64_t frame) {
+                           const RenderSettings& s, const Readout& readout, std::int64_t frame) {
   char text[256];
-  std::snprintf(text, sizeof text, "%s/%s_%dx%d_open%.4f_close%.4f_seed%llu_%04lld.exr",
+  std::snprintf(text, sizeof text, "%s/%s_%dx%d_open%.4f_close%.4f_seed%llu_%04lld",
                 cache_dir.c_str(), name.c_str(), s.width, s.height, s.shutter.open(),
                 s.shutter.close(), static_cast<unsigned long long>(s.seed),
                 static_cast<long long>(frame));
-  return text;
+  // A global shutter's names stay as they were, so that caches stay valid.
+  const std::string rolling =
+      readout.order == "none" ? "" : "_" + readout.order + std::to_string(readout.skew);
+  return text + rolling + ".exr";
 }
 
 }  // namespace
@@ -42,10 +45,14 @@ double process_cpu_seconds() {
 BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& name,
                             std::vector<std::int64_t> frames, const RenderSettings& settings,
                             const std::string& cache_dir) {
-  BenchScene b{.name = name,
-               .scene = load_scene(scenes_dir + "/" + name + ".toml"),
-               .frames = std::move(frames),
-               .settings = settings};
+  return bench_scene(load_scene(scenes_dir + "/" + name + ".toml"), name, std::move(frames),
+                     settings, cache_dir);
+}
+
+BenchScene bench_scene(Scene scene, const std::string& name, std::vector<std::int64_t> frames,
+                       const RenderSettings& settings, const std::string& cache_dir) {
+  BenchScene b{
+      .name = name, .scene = std::move(scene), .frames = std::move(frames), .settings = settings};
   const BoxFilter box;
   if (ExactRenderer::unsupported(b.scene, box).empty()) {
     b.reference_kind = "exact";
@@ -64,10 +71,11 @@ BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& na
   reference_settings.seed = settings.seed + 0x5eed;
   const FrameRenderer renderer(geometry, *jittered, box, reference_settings);
   for (std::int64_t f : b.frames) {
-    const std::string path = reference_path(cache_dir, name, reference_settings, f);
+    const std::string path =
+        reference_path(cache_dir, name, reference_settings, b.scene.camera.readout, f);
     if (!std::filesystem::exists(path)) {
-      std::fprintf(stderr, "bench: computing the %d-spp reference %s\n",
-                   stochastic_reference_spp, path.c_str());
+      std::fprintf(stderr, "bench: computing the %d-spp reference %s\n", stochastic_reference_spp,
+                   path.c_str());
       write_image(path, renderer.render(f));
     }
     b.reference.push_back(read_image(path));
@@ -81,9 +89,11 @@ BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
   const BoxFilter box;
   RenderSettings settings = scene.settings;
   settings.samples_per_pixel = method.spp;
-  const auto integrator = make_integrator(
-      method.integrator, {.geometry = geometry, .pattern = *pattern, .filter = box,
-                          .settings = settings, .adaptive = method.adaptive});
+  const auto integrator = make_integrator(method.integrator, {.geometry = geometry,
+                                                              .pattern = *pattern,
+                                                              .filter = box,
+                                                              .settings = settings,
+                                                              .adaptive = method.adaptive});
   SequenceError error;
   BenchResult r;
   const auto warmup_start = std::chrono::steady_clock::now();

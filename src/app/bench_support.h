@@ -18,7 +18,7 @@ namespace shutter {
 // One way of rendering a frame that `shutter bench` measures: a pattern at some spp, or an
 // adaptive refiner at some setting.
 struct BenchMethod {
-  std::string label;                // the chart's line: "jittered", "adaptive-corners", ...
+  std::string label;                   // the chart's line: "jittered", "adaptive-corners", ...
   std::string integrator = "pattern";  // pattern or adaptive
   PatternSpec pattern;
   int spp = 16;
@@ -31,8 +31,8 @@ struct BenchScene {
   std::string name;
   Scene scene;
   std::vector<std::int64_t> frames;
-  RenderSettings settings;          // resolution, shutter, seed; spp set per method
-  std::string reference_kind;       // "exact" or "65536 spp"
+  RenderSettings settings;     // resolution, shutter, seed; spp set per method
+  std::string reference_kind;  // "exact" or "65536 spp"
   std::vector<Image> reference;
 };
 
@@ -42,10 +42,13 @@ struct BenchScene {
 BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& name,
                             std::vector<std::int64_t> frames, const RenderSettings& settings,
                             const std::string& cache_dir);
+// The same for a scene already loaded (and changed: another readout, say).
+BenchScene bench_scene(Scene scene, const std::string& name, std::vector<std::int64_t> frames,
+                       const RenderSettings& settings, const std::string& cache_dir);
 
 struct BenchResult {
   double wall_seconds = 0, cpu_seconds = 0;  // the timed frames
-  double warmup_seconds = 0;                  // the untimed frame before them
+  double warmup_seconds = 0;                 // the untimed frame before them
   std::uint64_t samples = 0;
   double rmse = 0, psnr = 0, flicker = 0;
 };
