@@ -2,30 +2,17 @@
 // measured against the closed-form prediction of analysis/blade_analyser.h.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "analysis/blade_analyser.h"
 #include "core/error.h"
 #include "objects/scene_loader.h"
 #include "objects/wheel.h"
-#include "render/frame_renderer.h"
-#include "sampling/pattern_factory.h"
 #include "test_support.h"
 
 namespace shutter {
 namespace {
 
 Image propeller_frame(const Scene& scene, std::int64_t frame) {
-  EmbreeDevice device;
-  const SceneGeometry geometry(device, scene);
-  const auto pattern = make_pattern({.name = "sobol", .dims = 3});
-  const BoxFilter box;
-  RenderSettings settings;
-  settings.width = scene.camera.width;
-  settings.height = scene.camera.height;
-  settings.samples_per_pixel = 16;
-  settings.shutter = Shutter::from_angle(scene.animation.shutter_angle);
-  return FrameRenderer(geometry, *pattern, box, settings).render(frame);
+  return testing::sobol_frame(scene, Shutter::from_angle(scene.animation.shutter_angle), frame, 16);
 }
 
 Scene small_propeller() {

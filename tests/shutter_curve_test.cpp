@@ -3,15 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 
 #include "analysis/image_metrics.h"
 #include "app/shutter_curve_file.h"
 #include "core/error.h"
 #include "filter/shutter.h"
 #include "render/exact_renderer.h"
-#include "render/frame_renderer.h"
-#include "sampling/pattern_factory.h"
 #include "test_support.h"
 
 namespace shutter {
@@ -22,16 +19,7 @@ ShutterCurve curve_of(std::vector<CurvePoint> points) {
 }
 
 Image sobol_frame(const Scene& scene, const Shutter& shutter, int spp = 64) {
-  EmbreeDevice device;
-  const SceneGeometry geometry(device, scene);
-  const auto pattern = make_pattern({.name = "sobol", .dims = 3});
-  const BoxFilter box;
-  RenderSettings settings;
-  settings.width = scene.camera.width;
-  settings.height = scene.camera.height;
-  settings.samples_per_pixel = spp;
-  settings.shutter = shutter;
-  return FrameRenderer(geometry, *pattern, box, settings).render(3);
+  return testing::sobol_frame(scene, shutter, 3, spp);
 }
 
 Image exact_frame(const Scene& scene, const Shutter& shutter) {

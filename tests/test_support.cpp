@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "objects/wheel.h"
+#include "render/frame_renderer.h"
+#include "sampling/pattern_factory.h"
 
 namespace shutter::testing {
 
@@ -34,7 +36,8 @@ CommandResult run_shutter(const std::string& arguments, const std::string& setup
   CommandResult result;
   std::array<char, 4096> buffer{};
   std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
@@ -56,6 +59,19 @@ Scene wheel_scene(double speed, int width, int height) {
   wheel.speed_start = wheel.speed_end = speed;
   scene.add(wheel);
   return scene;
+}
+
+Image sobol_frame(const Scene& scene, const Shutter& shutter, std::int64_t frame, int spp) {
+  EmbreeDevice device;
+  const SceneGeometry geometry(device, scene);
+  const auto pattern = make_pattern({.name = "sobol", .dims = 3});
+  const BoxFilter box;
+  RenderSettings settings;
+  settings.width = scene.camera.width;
+  settings.height = scene.camera.height;
+  settings.samples_per_pixel = spp;
+  settings.shutter = shutter;
+  return FrameRenderer(geometry, *pattern, box, settings).render(frame);
 }
 
 std::string read_file(const std::filesystem::path& path) {

@@ -7,6 +7,8 @@
 #include <span>
 #include <string>
 
+#include "core/image.h"
+#include "filter/shutter.h"
 #include "scene/scene.h"
 
 namespace shutter::testing {
@@ -59,5 +61,9 @@ inline bool chi_square_passes(std::span<const double> counts, double expected) {
 
 // A one-wheel orthographic scene at the origin, 8 spokes, turning at `speed` rev/s.
 Scene wheel_scene(double speed, int width = 64, int height = 36);
+
+// Frame `frame` of the scene at its camera's resolution, `spp` Sobol' points a pixel (as
+// space-time cubes, the library's default), through `shutter` and a box filter.
+Image sobol_frame(const Scene& scene, const Shutter& shutter, std::int64_t frame, int spp);
 
 }  // namespace shutter::testing

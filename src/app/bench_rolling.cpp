@@ -10,7 +10,6 @@
 #include "app/bench_support.h"
 #include "io/whole_file.h"
 #include "objects/scene_loader.h"
-#include "render/integrator_registry.h"
 
 namespace shutter {
 
@@ -24,13 +23,8 @@ constexpr int timed_frames = 24;
 // what it shows.
 double seconds_per_frame(const BenchMethod& method, const BenchScene& bench,
                          const SceneGeometry& geometry) {
-  const auto pattern = make_pattern(method.pattern);
-  const BoxFilter box;
-  RenderSettings settings = bench.settings;
-  settings.samples_per_pixel = method.spp;
-  const auto integrator = make_integrator(
-      method.integrator,
-      {.geometry = geometry, .pattern = *pattern, .filter = box, .settings = settings});
+  const auto made = make_bench_integrator(method, bench, geometry);
+  const auto& integrator = made.integrator;
   integrator->render(0);  // untimed, as run_bench_method's first frame
   double best = std::numeric_limits<double>::infinity();
   for (int pass = 0; pass < 2; ++pass) {

@@ -83,17 +83,24 @@ BenchScene bench_scene(Scene scene, const std::string& name, std::vector<std::in
   return b;
 }
 
-BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
-                             const SceneGeometry& geometry) {
-  const auto pattern = make_pattern(method.pattern);
+BenchIntegrator make_bench_integrator(const BenchMethod& method, const BenchScene& scene,
+                                      const SceneGeometry& geometry) {
+  BenchIntegrator b{.pattern = make_pattern(method.pattern), .integrator = nullptr};
   const BoxFilter box;
   RenderSettings settings = scene.settings;
   settings.samples_per_pixel = method.spp;
-  const auto integrator = make_integrator(method.integrator, {.geometry = geometry,
-                                                              .pattern = *pattern,
-                                                              .filter = box,
-                                                              .settings = settings,
-                                                              .adaptive = method.adaptive});
+  b.integrator = make_integrator(method.integrator, {.geometry = geometry,
+                                                     .pattern = *b.pattern,
+                                                     .filter = box,
+                                                     .settings = settings,
+                                                     .adaptive = method.adaptive});
+  return b;
+}
+
+BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
+                             const SceneGeometry& geometry) {
+  const auto made = make_bench_integrator(method, scene, geometry);
+  const auto& integrator = made.integrator;
   SequenceError error;
   BenchResult r;
   const auto warmup_start = std::chrono::steady_clock::now();

@@ -46,6 +46,14 @@ BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& na
 BenchScene bench_scene(Scene scene, const std::string& name, std::vector<std::int64_t> frames,
                        const RenderSettings& settings, const std::string& cache_dir);
 
+// The method's integrator for the scene, with the pattern it samples (which must outlive it).
+struct BenchIntegrator {
+  std::unique_ptr<Pattern> pattern;
+  std::unique_ptr<FrameIntegrator> integrator;
+};
+BenchIntegrator make_bench_integrator(const BenchMethod& method, const BenchScene& scene,
+                                      const SceneGeometry& geometry);
+
 struct BenchResult {
   double wall_seconds = 0, cpu_seconds = 0;  // the timed frames
   double warmup_seconds = 0;                 // the untimed frame before them
