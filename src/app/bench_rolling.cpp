@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "app/bench_modes.h"
@@ -15,25 +16,47 @@ namespace shutter {
 
 namespace {
 
-constexpr int timed_frames = 24;
+constexpr int timed_frames = 24, timed_passes = 3;
 
-// Seconds a frame over frames 0 to timed_frames − 1, the faster of two passes. Over a second
-// of the animation, not just the two frames the errors are measured on: a rolling shutter
-// images the blades differently, so any one frame's cost differs from the global frame's by
-// what it shows.
-double seconds_per_frame(const BenchMethod& method, const BenchScene& bench,
-                         const SceneGeometry& geometry) {
-  const auto made = make_bench_integrator(method, bench, geometry);
-  const auto& integrator = made.integrator;
-  integrator->render(0);  // untimed, as run_bench_method's first frame
-  double best = std::numeric_limits<double>::infinity();
-  for (int pass = 0; pass < 2; ++pass) {
-    const auto start = std::chrono::steady_clock::now();
-    for (int f = 0; f < timed_frames; ++f) integrator->render(f);
-    best = std::min(
-        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+// One readout of a scene, ready to render: its reference frames and its Embree geometry.
+struct ReadoutRun {
+  Readout readout;
+  BenchScene bench;
+  EmbreeDevice device;
+  SceneGeometry geometry;
+  ReadoutRun(const Readout& r, BenchScene b)
+      : readout(r), bench(std::move(b)), geometry(device, bench.scene) {}
+};
+
+BenchMethod sobol(int spp) {
+  BenchMethod method;
+  method.label = "sobol";
+  method.pattern = {.name = "sobol", .dims = 3, .space_time = SpaceTime::Motion};
+  method.spp = method.parameter = spp;
+  return method;
+}
+
+// Seconds a frame of each readout over frames 0 to timed_frames − 1, the fastest of
+// timed_passes, the readouts' passes taken in turn so that the machine's drift touches them
+// alike. Over a second of the animation, not just the two frames the errors are measured on:
+// a rolling shutter changes the picture, and what a frame costs depends on what it shows.
+std::vector<double> seconds_per_frame(const BenchMethod& method,
+                                      const std::vector<std::unique_ptr<ReadoutRun>>& runs) {
+  std::vector<BenchIntegrator> integrators;
+  for (const auto& run : runs) {
+    integrators.push_back(make_bench_integrator(method, run->bench, run->geometry));
+    integrators.back().integrator->render(0);  // untimed, as run_bench_method's first frame
   }
-  return best / timed_frames;
+  std::vector<double> best(runs.size(), std::numeric_limits<double>::infinity());
+  for (int pass = 0; pass < timed_passes; ++pass) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      for (int f = 0; f < timed_frames; ++f) integrators[i].integrator->render(f);
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+      best[i] = std::min(best[i], took.count() / timed_frames);
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -47,29 +70,26 @@ void run_rolling_bench(const BenchOptions& o) {
       .width = 320, .height = 180, .seed = o.seed, .shutter = Shutter(0, 0.5)};
   std::ostringstream out;
   out << "# shutter bench --rolling: 320x180, 180-degree box shutter, Sobol' shaped to motion; "
-         "seconds a frame over frames 0-23 (the faster of two passes), RMSE over two frames "
-         "against the exact reference of the same readout\n\n"
+         "seconds a frame over frames 0-23 (the fastest of three passes, the readouts' in turn), "
+         "RMSE over two frames against the exact reference of the same readout\n\n"
          "| scene | readout | spp | s/frame | against global | RMSE |\n|---|---|---|---|---|---|\n";
   for (const auto& [name, frames] : scenes) {
-    double global_seconds[2] = {};
+    std::vector<std::unique_ptr<ReadoutRun>> runs;
     for (const Readout& readout : readouts) {
       Scene scene = load_scene(o.scenes_dir + "/" + name + ".toml");
       scene.camera.readout = readout;
-      const BenchScene bench = bench_scene(std::move(scene), name, frames, settings, o.cache);
-      EmbreeDevice device;
-      const SceneGeometry geometry(device, bench.scene);
-      for (int i = 0; i < 2; ++i) {
-        BenchMethod method;
-        method.label = "sobol";
-        method.pattern = {.name = "sobol", .dims = 3, .space_time = SpaceTime::Motion};
-        method.spp = method.parameter = i == 0 ? 16 : 64;
-        const BenchResult r = run_bench_method(method, bench, geometry);
-        const double seconds = seconds_per_frame(method, bench, geometry);
-        if (readout.order == "none") global_seconds[i] = seconds;
+      runs.push_back(std::make_unique<ReadoutRun>(
+          readout, bench_scene(std::move(scene), name, frames, settings, o.cache)));
+    }
+    for (const int spp : {16, 64}) {
+      const BenchMethod method = sobol(spp);
+      const std::vector<double> seconds = seconds_per_frame(method, runs);
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        const BenchResult r = run_bench_method(method, runs[i]->bench, runs[i]->geometry);
         char line[256];
         std::snprintf(line, sizeof line, "| %s | %s %g | %d | %.4f | %.3fx | %.5f |\n", name,
-                      readout.order.c_str(), readout.skew, method.spp, seconds,
-                      seconds / global_seconds[i], r.rmse);
+                      runs[i]->readout.order.c_str(), runs[i]->readout.skew, spp, seconds[i],
+                      seconds[i] / seconds[0], r.rmse);
         out << line;
         if (!o.quiet) std::fputs(line, stderr);
       }

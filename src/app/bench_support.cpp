@@ -85,13 +85,14 @@ BenchScene bench_scene(Scene scene, const std::string& name, std::vector<std::in
 
 BenchIntegrator make_bench_integrator(const BenchMethod& method, const BenchScene& scene,
                                       const SceneGeometry& geometry) {
-  BenchIntegrator b{.pattern = make_pattern(method.pattern), .integrator = nullptr};
-  const BoxFilter box;
+  BenchIntegrator b{.pattern = make_pattern(method.pattern),
+                    .filter = std::make_unique<BoxFilter>(),
+                    .integrator = nullptr};
   RenderSettings settings = scene.settings;
   settings.samples_per_pixel = method.spp;
   b.integrator = make_integrator(method.integrator, {.geometry = geometry,
                                                      .pattern = *b.pattern,
-                                                     .filter = box,
+                                                     .filter = *b.filter,
                                                      .settings = settings,
                                                      .adaptive = method.adaptive});
   return b;

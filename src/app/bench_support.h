@@ -46,9 +46,11 @@ BenchScene load_bench_scene(const std::string& scenes_dir, const std::string& na
 BenchScene bench_scene(Scene scene, const std::string& name, std::vector<std::int64_t> frames,
                        const RenderSettings& settings, const std::string& cache_dir);
 
-// The method's integrator for the scene, with the pattern it samples (which must outlive it).
+// The method's integrator for the scene, with the pattern and the box filter it holds
+// references to, so that they live as long as it does.
 struct BenchIntegrator {
   std::unique_ptr<Pattern> pattern;
+  std::unique_ptr<BoxFilter> filter;
   std::unique_ptr<FrameIntegrator> integrator;
 };
 BenchIntegrator make_bench_integrator(const BenchMethod& method, const BenchScene& scene,

@@ -67,11 +67,17 @@ class PacketTracer {
   }
 
   // All sixteen lanes at once, in loops: the shutter's warp (a call for shaped shutters), the
-  // times, then the camera's arithmetic, which without a branch vectorises.
+  // times, then the camera's arithmetic; the last two, without a branch inside, vectorise.
   void prepare_packet(std::span<const FilmSample, packet_size> samples, RTCRay16& rays) const {
+    double warped[packet_size];
+    for (std::size_t lane = 0; lane < packet_size; ++lane) warped[lane] = warp(samples[lane].u);
     RayTime times[packet_size];
-    for (std::size_t lane = 0; lane < packet_size; ++lane) {
-      times[lane] = time_of(samples[lane].x, samples[lane].y, warp(samples[lane].u));
+    if (rolling_) {
+      for (std::size_t lane = 0; lane < packet_size; ++lane) {
+        times[lane] = rolled_time(samples[lane].x, samples[lane].y, warped[lane]);
+      }
+    } else {
+      for (std::size_t lane = 0; lane < packet_size; ++lane) times[lane] = global_time(warped[lane]);
     }
     for (std::size_t lane = 0; lane < packet_size; ++lane) {
       write_ray(rays, static_cast<int>(lane), samples[lane].x, samples[lane].y, times[lane]);
@@ -108,12 +114,15 @@ class PacketTracer {
     double seconds, motion;
   };
   // A global shutter's time is its warped place in the open interval, in Embree's time too.
+  RayTime global_time(double warped) const { return {open_ + warped * (close_ - open_), warped}; }
   // Under a rolling shutter the sample's line opens later by its readout delay.
-  RayTime time_of(double x, double y, double warped) const {
-    if (!rolling_) return {open_ + warped * (close_ - open_), warped};
+  RayTime rolled_time(double x, double y, double warped) const {
     const double seconds =
         open_ + camera_.readout_delay(x, y) * frame_duration_ + warped * (close_ - open_);
     return {seconds, std::clamp((seconds - span_open_) * per_span_, 0.0, 1.0)};
+  }
+  RayTime time_of(double x, double y, double warped) const {
+    return rolling_ ? rolled_time(x, y, warped) : global_time(warped);
   }
 
   void write_ray(RTCRay16& rays, int lane, double x, double y, RayTime time) const {
