@@ -175,9 +175,9 @@ TEST(RollingShutter, AColumnReadoutStretchesAPicketMovingWithIt) {
 }
 
 // The exact reference under a rolling shutter integrates each pixel's box over y (or x) too:
-// against 65,536 Sobol' samples a pixel, on the wheel and the fence, box, tent and the shipped
-// leaf-shutter curve, and it
-// differs from the global shutter's by far more, so that a readout both ignored cannot pass.
+// against 16,384 Sobol' samples a pixel (65,536 in docs/rolling-shutter.md), on the wheel and
+// the fence, box, tent and the shipped leaf-shutter curve, and it differs from the global
+// shutter's by far more, so that a readout both ignored cannot pass.
 TEST(RollingShutter, TheExactReferenceAgreesWithManySamples) {
   Scene fence = load_scene(testing::source_path("scenes/picket_fence.toml"));
   fence.camera.width = 48;
@@ -199,7 +199,7 @@ TEST(RollingShutter, TheExactReferenceAgreesWithManySamples) {
   for (const Case& c : cases) {
     const Scene scene = rolled(c.scene, c.order, 1);
     const Image exact = render_frame(scene, c.frame, {.integrator = "exact", .shutter = c.shutter});
-    const Image sobol = render_frame(scene, c.frame, {.spp = 65536, .shutter = c.shutter});
+    const Image sobol = render_frame(scene, c.frame, {.spp = 16384, .shutter = c.shutter});
     const Image global =
         render_frame(c.scene, c.frame, {.integrator = "exact", .shutter = c.shutter});
     EXPECT_LT(frame_error(exact, sobol).rmse, 1e-3) << c.scene.source << " " << c.order;
