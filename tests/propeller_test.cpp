@@ -60,6 +60,13 @@ TEST(Propeller, ARimlessWheelNeedsAHubOnlyWhereItsBladesWouldMeet) {
   }
 }
 
+// A wheel the scene does not have was an internal error (exit 1) from the vector's range check.
+TEST(Propeller, AnalyseRefusesAWheelTheSceneDoesNotHave) {
+  testing::expect_refused("analyze propeller no-such-video.mkv --scene " +
+                              testing::source_path("scenes/propeller.toml") + " --wheel 3",
+                          "propeller.toml: has no wheel[3]");
+}
+
 TEST(Propeller, AnalyseRefusesAColumnReadout) {
   Scene scene = small_propeller();
   scene.camera.readout = {.order = "left-to-right", .skew = 0.5};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "analysis/wheel_analyser.h"
 #include "core/error.h"
 #include "core/luminance.h"
 #include "filter/shutter.h"
@@ -133,11 +134,8 @@ std::optional<Chord> chord_of(const RowBlades& blades, const Wheel& w, const Cam
 
 BladeAnalysis analyse_blades(const Image& frame, std::int64_t number, const Scene& scene,
                              std::size_t index, const Shutter& shutter) {
-  const Wheel& w = *scene.all<Wheel>().at(index);
+  const Wheel& w = analysed_wheel(scene, index);
   const Camera film(scene.camera, frame.width(), frame.height());
-  if (!film.orthographic()) {
-    throw InputError(scene.source + ": analyze propeller needs an orthographic camera");
-  }
   if (film.rolling() && !film.readout_by_rows()) {
     throw InputError(scene.source +
                      ": analyze propeller measures rows, each exposed at one "

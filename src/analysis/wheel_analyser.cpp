@@ -91,16 +91,20 @@ double contrast_db(double contrast) {
   return 20 * std::log10(std::max(contrast, 1e-12));
 }
 
-WheelRing ring_for_wheel(const Scene& scene, std::size_t index, int width, int height) {
+const Wheel& analysed_wheel(const Scene& scene, std::size_t index) {
   const auto wheels = scene.all<Wheel>();
   if (index >= wheels.size()) {
     throw InputError(scene.source + ": has no wheel[" + std::to_string(index) + "]");
   }
-  const Camera camera(scene.camera, width, height);
-  if (!camera.orthographic()) {
+  if (!std::holds_alternative<OrthographicProjection>(scene.camera.projection)) {
     throw InputError(scene.source + ": finding a wheel needs an orthographic camera");
   }
-  const Wheel& w = *wheels[index];
+  return *wheels[index];
+}
+
+WheelRing ring_for_wheel(const Scene& scene, std::size_t index, int width, int height) {
+  const Wheel& w = analysed_wheel(scene, index);
+  const Camera camera(scene.camera, width, height);
   const Point2 centre = camera.project({w.center_x, w.center_y, 0}, 0);
   const double scale = camera.pixels_per_unit();
   return {.center_x = centre.x,

@@ -50,6 +50,10 @@ class WheelTracker {
 double contrast_db(double contrast);
 
 struct Scene;
+struct Wheel;
+// Wheel `index` of a scene, for an analyser to find on the film: one the scene has, seen by
+// an orthographic camera. InputError naming the scene otherwise.
+const Wheel& analysed_wheel(const Scene& scene, std::size_t index);
 // The ring for wheel `index` of an orthographic scene rendered at width × height: between 1.3
 // hub radii and 0.9 of the spokes' length, clear of hub and rim. Throws InputError otherwise.
 WheelRing ring_for_wheel(const Scene& scene, std::size_t index, int width, int height);

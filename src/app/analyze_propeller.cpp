@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "analysis/blade_analyser.h"
+#include "analysis/wheel_analyser.h"
 #include "app/commands.h"
 #include "app/option_checks.h"
 #include "app/readout_options.h"
@@ -32,6 +33,7 @@ void run_propeller(const PropellerOptions& o) {
   if (!o.csv.empty()) check_can_write("--csv", o.csv);
   Scene scene = load_scene(o.scene);
   apply_readout_options(o.readout, scene);
+  analysed_wheel(scene, o.wheel);  // refused before the input is opened
   const Shutter shutter =
       Shutter::from_angle(o.shutter_angle.value_or(scene.animation.shutter_angle));
   auto frames = open_frames(o.input);

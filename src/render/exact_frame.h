@@ -13,8 +13,8 @@
 namespace shutter {
 
 // One pixel as the exact integrator sees it: its index and its box-filter square on the film,
-// or a part of that square. Under a rolling shutter the part is a thin strip along a readout
-// line, whose exposure opens `delay` seconds after the first line's; 0 for a global shutter.
+// or a part of that square. Under a rolling shutter the part is a strip along the readout's
+// lines, whose exposure opens `delay` seconds after the first line's; 0 for a global shutter.
 struct FilmPixel {
   int x, y;
   Box2 box;

@@ -15,22 +15,12 @@ const NamedTable<ReadoutOrder>& readout_orders() {
 
 std::string readout_problem(const Readout& readout, const std::string& order_key,
                             const std::string& skew_key) {
-  if (!readout_orders().contains(readout.order)) {
-    return order_key + " \"" + readout.order + "\": unknown" +
-           did_you_mean(readout.order, readout_orders().names()) +
-           " The choices: " + join(readout_orders().names());
+  if (readout.order != "none" || readout.skew == 0) return "";
+  std::vector<std::string> rolling;
+  for (const ReadoutOrder& o : readout_orders()) {
+    if (o.name != "none") rolling.push_back(o.name);
   }
-  if (!(readout.skew >= 0 && readout.skew <= 1)) {
-    return skew_key + " must be in [0, 1] of the frame interval";
-  }
-  if (readout.order == "none" && readout.skew > 0) {
-    std::vector<std::string> rolling;
-    for (const ReadoutOrder& o : readout_orders()) {
-      if (o.name != "none") rolling.push_back(o.name);
-    }
-    return skew_key + " needs " + order_key + ", one of " + join(rolling);
-  }
-  return "";
+  return skew_key + " needs " + order_key + ", one of " + join(rolling);
 }
 
 }  // namespace shutter

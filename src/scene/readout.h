@@ -27,9 +27,10 @@ struct Readout {
   double skew = 0;
 };
 
-// Why a readout cannot be: an order not in the table, a skew outside [0, 1], or a skew without
-// a rolling order ("" when it can be). `order_key` and `skew_key` name the two in the message,
-// as the scene file or the command line calls them.
+// Why a readout cannot be: a skew without a rolling order ("" when it can be). The order's
+// name and the skew's range are checked where they are read, by the scene file's choice and
+// range and the options' checks. `order_key` and `skew_key` name the two in the message, as
+// the scene file or the command line calls them.
 std::string readout_problem(const Readout& readout, const std::string& order_key,
                             const std::string& skew_key);
 

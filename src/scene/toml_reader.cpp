@@ -140,13 +140,17 @@ Vec3 TomlReader::vec3(const std::string& key, Vec3 fallback, double limit) {
   return {v[0], v[1], v[2]};
 }
 
+std::array<double, 2> TomlReader::two_numbers(const toml::node& n, const std::string& key,
+                                              double min, double max) const {
+  auto a = n.as_array();
+  if (!a || a->size() != 2) fail_at(n.source(), key, "expected two numbers [a, b]");
+  return {element(*a->get(0), key, min, max), element(*a->get(1), key, min, max)};
+}
+
 std::array<double, 2> TomlReader::pair(const std::string& key, std::array<double, 2> fallback,
                                        double min, double max) {
   const toml::node* n = node(key);
-  if (!n) return fallback;
-  auto a = n->as_array();
-  if (!a || a->size() != 2) fail_at(n->source(), key, "expected two numbers [a, b]");
-  return {element(*a->get(0), key, min, max), element(*a->get(1), key, min, max)};
+  return n ? two_numbers(*n, key, min, max) : fallback;
 }
 
 std::vector<std::array<double, 2>> TomlReader::pairs(const std::string& key,
@@ -161,10 +165,7 @@ std::vector<std::array<double, 2>> TomlReader::pairs(const std::string& key,
   }
   const double any = std::numeric_limits<double>::max();
   for (std::size_t i = 0; i < a->size(); ++i) {
-    const std::string at = key + "[" + std::to_string(i) + "]";
-    auto p = a->get(i)->as_array();
-    if (!p || p->size() != 2) fail_at(a->get(i)->source(), at, "expected two numbers [a, b]");
-    out.push_back({element(*p->get(0), at, -any, any), element(*p->get(1), at, -any, any)});
+    out.push_back(two_numbers(*a->get(i), key + "[" + std::to_string(i) + "]", -any, any));
   }
   return out;
 }

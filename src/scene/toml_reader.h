@@ -1,5 +1,7 @@
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <array>
 #include <cstdint>
 #include <initializer_list>
@@ -7,7 +9,6 @@
 #include <set>
 #include <string>
 #include <vector>
-#include <toml++/toml.h>
 
 #include "core/color.h"
 #include "core/vec3.h"
@@ -57,6 +58,8 @@ class TomlReader {
   std::string key_path(const std::string& key) const;
   std::array<double, 3> triple(const std::string& key, const char* what, double min, double max);
   double element(const toml::node& n, const std::string& key, double min, double max) const;
+  std::array<double, 2> two_numbers(const toml::node& n, const std::string& key, double min,
+                                    double max) const;
 
   const toml::table& table_;
   std::string source_;
