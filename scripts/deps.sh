@@ -9,7 +9,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libmurmurhash-dev
   fonts-dejavu-core gnuplot-nox
   clang libclang-rt-14-dev
   slurm-wlm munge

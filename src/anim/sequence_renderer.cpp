@@ -13,16 +13,16 @@ SequenceResult render_sequence(const FrameIntegrator& renderer,
   SequenceResult result;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     FrameRecord record{.frame = frames[i], .index = static_cast<std::int64_t>(i)};
-    std::optional<Image> image;
+    std::optional<RenderedFrame> rendered;
     try {
       abandon_frame_if_stop_requested();
-      image = renderer.render(frames[i], &record.render);
+      rendered = renderer.render_frame(frames[i], &record.render);
     } catch (const FrameAbandoned&) {
       result.stopped = true;
       return result;
     }
     const auto start = std::chrono::steady_clock::now();
-    sink.take(frames[i], std::move(*image));
+    sink.take_frame(frames[i], std::move(*rendered));
     record.write_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++result.frames_written;

@@ -17,6 +17,8 @@
 #include "app/stop_signals.h"
 #include "app/video_options.h"
 #include "core/error.h"
+#include "core/file_extension.h"
+#include "core/pass_set.h"
 #include "core/stop_request.h"
 #include "io/background_sink.h"
 #include "io/frame_pattern.h"
@@ -48,6 +50,7 @@ struct RenderOptions {
   double shutter_ramp = 0.25;
   ReadoutOptions readout;
   std::string integrator = "pattern";
+  std::string passes = "beauty";
   double tolerance = 1e-5;
   std::string filter = "box";
   std::optional<double> filter_radius;
@@ -150,6 +153,13 @@ RenderSettings render_settings(const RenderOptions& o, const Scene& scene) {
   settings.samples_per_pixel = o.spp;
   settings.seed = o.seed;
   settings.shutter = render_shutter(o, scene);
+  settings.passes = parse_passes(o.passes);
+  if (settings.passes.any() && !(FramePattern::parse(o.output) &&
+                                  lowercase_extension(o.output) == ".exr")) {
+    throw InputError("--passes " + o.passes + ": passes are written beside the beauty in " +
+                     "multi-layer EXRs: give -o name_%04d.exr (" + o.output +
+                     " cannot hold them; `shutter encode` makes a video of the EXRs' beauty)");
+  }
   return settings;
 }
 
@@ -195,6 +205,7 @@ void write_stats(const RenderOptions& o, const IntegratorSetup& setup, int threa
       {"output", o.output},
       {"resolution", {s.width, s.height}},
       {"integrator", o.integrator},
+      {"passes", o.passes},
       {"spp", s.samples_per_pixel},
       {"pattern", integrators().at(o.integrator).uses_pattern ? nlohmann::json(setup.pattern.name())
                                                               : nlohmann::json()},
@@ -335,6 +346,11 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember(integrators().names()))
       ->capture_default_str();
   add_adaptive_options(*cmd, o->adaptive);
+  cmd->add_option("--passes", o->passes,
+                  "Compositing passes, comma-separated, written into each EXR beside the beauty "
+                  "(docs/passes.md). " +
+                      pass_kinds().help())
+      ->capture_default_str();
   cmd->add_option("--tolerance", o->tolerance,
                   "exact: absolute error allowed per pixel and moving part")
       ->check(number_in(1e-12, 1e-1))

@@ -25,6 +25,12 @@ struct PositiveLobe {
   }
 };
 
+// Whether a pixel's estimate is its positive lobe's rather than the full ratio (below): what
+// its passes follow too.
+inline bool takes_positive_lobe(double weight, const PositiveLobe& lobe, double negative_share) {
+  return !(weight > 0 && lobe.negative_weight <= 2 * negative_share * lobe.weight);
+}
+
 // The estimate Σ f·h / Σ h from a pixel's full sums, guarded for filters with negative lobes:
 // where the samples' negative weights exceed twice the share the filter's negative lobes have
 // of its positive lobe (PixelFilter::negative_share), Σ h has lost the positive lobe that keeps
@@ -35,7 +41,7 @@ struct PositiveLobe {
 // no sample has positive weight.
 inline std::optional<Color> guarded_estimate(const double sum[3], double weight,
                                              const PositiveLobe& lobe, double negative_share) {
-  if (weight > 0 && lobe.negative_weight <= 2 * negative_share * lobe.weight) {
+  if (!takes_positive_lobe(weight, lobe, negative_share)) {
     return Color{static_cast<float>(sum[0] / weight), static_cast<float>(sum[1] / weight),
                  static_cast<float>(sum[2] / weight)};
   }

@@ -26,7 +26,7 @@ void BackgroundSink::run() {
     lock.unlock();
     std::exception_ptr error;
     try {
-      inner_->write(frame.frame, frame.image);
+      inner_->take_frame(frame.frame, std::move(frame.rendered));
     } catch (...) {
       error = std::current_exception();
     }
@@ -45,10 +45,14 @@ void BackgroundSink::drain(std::unique_lock<std::mutex>& lock) {
 void BackgroundSink::write(std::int64_t frame, const Image& image) { take(frame, image); }
 
 void BackgroundSink::take(std::int64_t frame, Image image) {
+  take_frame(frame, {.beauty = std::move(image), .passes = {}});
+}
+
+void BackgroundSink::take_frame(std::int64_t frame, RenderedFrame rendered) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return !next_ || error_; });
   if (error_) std::rethrow_exception(error_);
-  next_.emplace(Pending{frame, std::move(image)});
+  next_.emplace(Pending{frame, std::move(rendered)});
   changed_.notify_all();
 }
 

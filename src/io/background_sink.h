@@ -25,12 +25,13 @@ class BackgroundSink final : public FrameSink {
 
   void write(std::int64_t frame, const Image& image) override;
   void take(std::int64_t frame, Image image) override;
+  void take_frame(std::int64_t frame, RenderedFrame rendered) override;
   void finish() override;
 
  private:
   struct Pending {
     std::int64_t frame;
-    Image image;
+    RenderedFrame rendered;
   };
   void run();
   // Waits until no frame is in line or in flight; rethrows the inner sink's error.

@@ -1,6 +1,7 @@
 #include "io/image_file.h"
 
 #include "core/srgb.h"
+#include "io/compositing_layers.h"
 #include "io/image_codec.h"
 #include "io/whole_file.h"
 
@@ -12,6 +13,10 @@ void write_image(const std::string& path, const Image& image) {
   const Rgb8Image encoded = floats ? Rgb8Image() : to_srgb8(image);
   const void* rgb = floats ? static_cast<const void*>(image.data()) : encoded.pixels.data();
   write_whole_file(path, codec.encode(path, image.width(), image.height(), rgb));
+}
+
+void write_layered_image(const std::string& path, const RenderedFrame& frame) {
+  write_whole_file(path, image_codec().encode_layers(path, compositing_layers(frame)));
 }
 
 std::pair<int, int> read_image_size(const std::string& path) {

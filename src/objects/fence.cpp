@@ -11,6 +11,18 @@ namespace shutter {
 
 namespace {
 
+// Every picket slides along the fence at its velocity.
+class FenceSlide final : public PartMotion {
+ public:
+  explicit FenceSlide(const Vec3& velocity) : velocity_(velocity) {}
+  Vec3 moved(const Vec3& p, double from, double to) const override {
+    return p + velocity_ * (to - from);
+  }
+
+ private:
+  Vec3 velocity_;
+};
+
 // The pickets' object-space scene, along +x with pickets standing up +y; each frame's instance
 // maps it onto the fence's baseline and moves it, with two matrix steps (exact for its linear
 // motion).
@@ -82,7 +94,10 @@ std::unique_ptr<ObjectGeometry> Fence::build(GeometryBuilder& builder,
     mesh.quad({Vec3{x0, 0, 0}, Vec3{x1, 0, 0}, Vec3{x1, height, 0}, Vec3{x0, height, 0}});
   }
   const std::size_t part = builder.add_part(
-      {.name = label + ".pickets", .color = color, .hits = std::make_shared<QuadIndexHits>(color)});
+      {.name = label + ".pickets",
+       .color = color,
+       .hits = std::make_shared<QuadIndexHits>(color),
+       .motion = std::make_shared<FenceSlide>(direction * velocity)});
   return std::make_unique<FenceGeometry>(*this, builder.object_scene(mesh), part);
 }
 

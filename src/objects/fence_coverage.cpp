@@ -105,7 +105,7 @@ class FenceCoverage final : public ExactCoverage {
     }
   }
 
-  void add(const FilmPixel& pixel, Color& value) const override {
+  void add(const FilmPixel& pixel, ExactValue& value) const override {
     const Box2& box = pixel.box;
     const std::vector<int>& candidates = candidates_for(box);
     // Coverage is additive, so each picket is integrated on its own scale (a distant one is
@@ -120,7 +120,7 @@ class FenceCoverage final : public ExactCoverage {
       area += f_.over_shutter(coverage, pixel.delay, reach_[i]->crossings,
                               f_.tolerance / static_cast<double>(candidates.size()));
     }
-    f_.add(value, fence_.color, area / pixel.area);
+    f_.add(value, "pickets", fence_.color, area / pixel.area);
   }
 
   double work(const FilmPixel& pixel) const override {

@@ -38,6 +38,22 @@ RTCQuaternionDecomposition rotation_about_z(double angle, const Vec3& centre) {
   return q;
 }
 
+// A point of the wheel turns about its centre by the angle the wheel turns between two times.
+class WheelTurn final : public PartMotion {
+ public:
+  WheelTurn(const Wheel& wheel, double duration) : wheel_(wheel), duration_(duration) {}
+  Vec3 moved(const Vec3& p, double from, double to) const override {
+    const double a = wheel_.angle_at(to, duration_) - wheel_.angle_at(from, duration_);
+    const double c = std::cos(a), s = std::sin(a);
+    const double x = p.x - wheel_.center_x, y = p.y - wheel_.center_y;
+    return {wheel_.center_x + c * x - s * y, wheel_.center_y + s * x + c * y, p.z};
+  }
+
+ private:
+  const Wheel& wheel_;
+  double duration_;
+};
+
 // The spokes' object-space scene, turned and placed by each frame's instance.
 class WheelGeometry final : public ObjectGeometry {
  public:
@@ -158,6 +174,9 @@ int Wheel::motion_steps(double open, double close, double duration) const {
 std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
                                              const std::string& label) const {
   const double step = two_pi / circle_segments;
+  // Hub and rim are traced as static meshes, but their surfaces turn with the spokes: their
+  // motion vectors run along their circles too.
+  const auto turning = std::make_shared<WheelTurn>(*this, builder.scene().duration());
   // Hub: a fan around the centre, in world space (a disk looks the same however it turns).
   Mesh hub;
   hub.vertex(center_x, center_y, 0);
@@ -167,7 +186,7 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
     hub.triangle(0, 1 + i, 1 + (i + 1) % circle_segments);
   }
   if (hub_radius > 0) {
-    builder.add_static(hub, builder.add_part({.name = label + ".hub", .color = hub_color}));
+    builder.add_static(hub, builder.add_part({.name = label + ".hub", .color = hub_color, .motion = turning}));
   }
 
   // Rim: an annulus between the inner and outer circles, also rotation-invariant.
@@ -182,7 +201,7 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
     rim.triangle(a, b + 1, b);
   }
   if (rim_width > 0) {
-    builder.add_static(rim, builder.add_part({.name = label + ".rim", .color = rim_color}));
+    builder.add_static(rim, builder.add_part({.name = label + ".rim", .color = rim_color, .motion = turning}));
   }
 
   // Spokes in object space around the origin; each frame's instance turns and places them.
@@ -196,7 +215,8 @@ std::unique_ptr<ObjectGeometry> Wheel::build(GeometryBuilder& builder,
   }
   const std::size_t part = builder.add_part({.name = label + ".spokes",
                                              .color = spoke_color,
-                                             .hits = std::make_shared<QuadIndexHits>(spoke_color)});
+                                             .hits = std::make_shared<QuadIndexHits>(spoke_color),
+                                             .motion = turning});
   return std::make_unique<WheelGeometry>(*this, builder.scene().duration(), label,
                                          builder.object_scene(spoke_mesh), part);
 }

@@ -61,14 +61,14 @@ class WheelCoverage final : public ExactCoverage {
   WheelCoverage(const Wheel& wheel, const ExactFrame& frame)
       : w_(wheel), f_(frame), periods_(spoke_periods(wheel, frame)) {}
 
-  void add(const FilmPixel& pixel, Color& value) const override {
+  void add(const FilmPixel& pixel, ExactValue& value) const override {
     add_hub_and_rim(pixel, value);
     add_spokes(pixel, value);
   }
 
  private:
   // Hub and rim look the same however the wheel turns; only a moving camera moves them.
-  void add_hub_and_rim(const FilmPixel& pixel, Color& value) const {
+  void add_hub_and_rim(const FilmPixel& pixel, ExactValue& value) const {
     auto circles = [&](double t) {
       const Point2 c = f_.film.project({w_.center_x, w_.center_y, 0}, t);
       const double s = f_.film.pixels_per_unit();
@@ -78,8 +78,8 @@ class WheelCoverage final : public ExactCoverage {
     };
     if (f_.camera_speed == 0) {
       const auto a = circles(f_.open);
-      f_.add(value, w_.hub_color, a[0] / pixel.area);
-      f_.add(value, w_.rim_color, (a[1] - a[2]) / pixel.area);
+      f_.add(value, "hub", w_.hub_color, a[0] / pixel.area);
+      f_.add(value, "rim", w_.rim_color, (a[1] - a[2]) / pixel.area);
       return;
     }
     const double motion = f_.camera_speed * f_.span() * f_.film.pixels_per_unit();
@@ -88,9 +88,9 @@ class WheelCoverage final : public ExactCoverage {
       const auto a = circles(t);
       return a[1] - a[2];
     };
-    f_.add(value, w_.hub_color,
+    f_.add(value, "hub", w_.hub_color,
            f_.over_shutter(hub, pixel.delay, motion, f_.tolerance) / pixel.area);
-    f_.add(value, w_.rim_color,
+    f_.add(value, "rim", w_.rim_color,
            f_.over_shutter(rim, pixel.delay, motion, f_.tolerance) / pixel.area);
   }
 
@@ -124,7 +124,7 @@ class WheelCoverage final : public ExactCoverage {
     return SpokeReach{std::atan2(dy, dx), window, motion / feature};
   }
 
-  void add_spokes(const FilmPixel& pixel, Color& value) const {
+  void add_spokes(const FilmPixel& pixel, ExactValue& value) const {
     const auto r = spoke_reach(pixel);
     if (!r) return;
     auto spokes = [&](double t) {
@@ -132,7 +132,7 @@ class WheelCoverage final : public ExactCoverage {
     };
     const double area = periods_ ? over_periods(spokes, pixel.delay, r->crossings)
                                  : f_.over_shutter(spokes, pixel.delay, r->crossings, f_.tolerance);
-    f_.add(value, w_.spoke_color, area / pixel.area);
+    f_.add(value, "spokes", w_.spoke_color, area / pixel.area);
   }
 
   // K whole periods and a remainder r: K + 1 copies of [0, r] and K of [r, period], each to

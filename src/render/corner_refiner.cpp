@@ -186,7 +186,7 @@ CornerRefiner::CornerRefiner(const SceneGeometry& geometry, const RenderSettings
   }
 }
 
-Image CornerRefiner::render(std::int64_t frame, FrameStats* stats) const {
+RenderedFrame CornerRefiner::render_frame(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
   const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter);
   const CornerLattice lattice(adaptive_, settings_.seed, frame);
@@ -204,7 +204,7 @@ Image CornerRefiner::render(std::int64_t frame, FrameStats* stats) const {
                 });
   meter.finish(stats);
   if (stats) stats->refinement_map = std::move(map);
-  return image;
+  return {std::move(image), {}};
 }
 
 }  // namespace shutter

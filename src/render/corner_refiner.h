@@ -27,7 +27,7 @@ class CornerRefiner final : public FrameIntegrator {
   CornerRefiner(const SceneGeometry& geometry, const RenderSettings& settings,
                 const AdaptiveSettings& adaptive);
 
-  Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
+  RenderedFrame render_frame(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
  private:
   const SceneGeometry& geometry_;

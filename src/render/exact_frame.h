@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <vector>
 
 #include "core/color.h"
 #include "filter/shutter.h"
@@ -20,6 +22,17 @@ struct FilmPixel {
   Box2 box;
   double area;
   double delay;
+};
+
+// What an object's coverage adds to a pixel: its colour less the background's, and, when the
+// Cryptomatte pass asks, each part's fraction of the pixel.
+struct PartFraction {
+  std::string_view part;
+  double fraction;
+};
+struct ExactValue {
+  Color color{};
+  std::vector<PartFraction>* parts = nullptr;
 };
 
 // One frame's exposure as the exact integrator sees it, and the two things every object's
@@ -77,8 +90,10 @@ struct ExactFrame {
   }
 
   // A part of `color` covering `fraction` of a pixel replaces that much of the background.
-  void add(Color& value, Color color, double fraction) const {
-    value += (color - background) * static_cast<float>(fraction);
+  // `part` is the part's name within its object ("spokes"; "" for an object of one part).
+  void add(ExactValue& value, std::string_view part, Color color, double fraction) const {
+    value.color += (color - background) * static_cast<float>(fraction);
+    if (value.parts) value.parts->push_back({part, fraction});
   }
 };
 
@@ -88,7 +103,7 @@ struct ExactFrame {
 class ExactCoverage {
  public:
   virtual ~ExactCoverage() = default;
-  virtual void add(const FilmPixel& pixel, Color& value) const = 0;
+  virtual void add(const FilmPixel& pixel, ExactValue& value) const = 0;
   // At least how many polygon or disk areas add() computes for the pixel, from the same
   // reach and motion it integrates with, for the exact integrator to refuse a frame that
   // would take hours. Kinds whose cost cannot run away leave it 0.

@@ -11,6 +11,8 @@
 #include "core/error.h"
 #include "core/stop_request.h"
 #include "render/exact_frame.h"
+#include "render/part.h"
+#include "render/pixel_passes.h"
 #include "render/tile_loop.h"
 #include "scene/camera.h"
 
@@ -59,16 +61,37 @@ std::string ExactRenderer::unsupported(const Scene& scene, const PixelFilter& fi
 }
 
 ExactRenderer::ExactRenderer(const Scene& scene, int width, int height, const Shutter& shutter,
-                             const PixelFilter& filter, double tolerance)
+                             const PixelFilter& filter, double tolerance, PassSet passes,
+                             std::shared_ptr<const std::vector<std::string>> matte_names)
     : scene_(scene),
       width_(width),
       height_(height),
       shutter_(shutter),
       radius_(filter.radius()),
-      tolerance_(tolerance) {
+      tolerance_(tolerance),
+      passes_(passes),
+      matte_names_(std::move(matte_names)) {
   if (const std::string why = unsupported(scene, filter); !why.empty()) {
     throw InputError(scene.source + ": --integrator exact cannot render this: " + why);
   }
+  if (!passes_.cryptomatte) return;
+  // "wheel0" names the object's only part, "wheel0/spokes" one of several.
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const std::string object = matte_name(scene.label(i));
+    auto& ids = part_ids_.emplace_back();
+    for (std::uint32_t id = 1; id < matte_names_->size(); ++id) {
+      const std::string& name = (*matte_names_)[id];
+      if (name == object) ids.emplace_back("", id);
+      if (name.starts_with(object + "/")) ids.emplace_back(name.substr(object.size() + 1), id);
+    }
+  }
+}
+
+std::uint32_t ExactRenderer::part_id(std::size_t object, std::string_view part) const {
+  for (const auto& [name, id] : part_ids_[object]) {
+    if (name == part) return id;
+  }
+  return 0;  // a part the geometry leaves out (a hub of radius 0) covers nothing
 }
 
 struct ExactRenderer::Exposure {
@@ -116,7 +139,7 @@ void ExactRenderer::check_frames(std::span<const std::int64_t> frames) const {
   for (const std::int64_t frame : frames) expose(frame);
 }
 
-Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
+RenderedFrame ExactRenderer::render_frame(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
   const auto exposure = expose(frame);
   const auto& coverages = exposure->coverages;
@@ -132,26 +155,46 @@ Image ExactRenderer::render(std::int64_t frame, FrameStats* stats) const {
   refuse_work(frame, frame_work(coverages, width_, height_, radius_) * evaluations);
   meter.scene_built();
 
-  Image image(width_, height_);
+  RenderedFrame out{.beauty = Image(width_, height_),
+                    .passes = frame_passes(passes_, width_, height_, matte_names_)};
   for_each_tile(TileGrid(width_, height_), meter, [&](const TileRect& tile, TileCounters&) {
     for (int py = tile.y0; py < tile.y1; ++py) {
       for (int px = tile.x0; px < tile.x1; ++px) {
         // One exact pixel can take long where many parts cross it many times.
         abandon_frame_if_stop_requested();
         if (film.rolling()) {
-          image.at(px, py) =
+          out.beauty.at(px, py) =
               rolled_pixel(*exposure, px, py, strips[film.readout_by_rows() ? py : px]);
           continue;
         }
-        const FilmPixel pixel = film_pixel(px, py, radius_);
-        Color value = scene_.background;
-        for (const auto& coverage : coverages) coverage->add(pixel, value);
-        image.at(px, py) = value;
+        const std::size_t index = static_cast<std::size_t>(py) * width_ + px;
+        out.beauty.at(px, py) = global_pixel(
+            *exposure, px, py, out.passes.mattes.empty() ? nullptr : &out.passes.mattes[index]);
       }
     }
   });
   meter.finish(stats);
-  return image;
+  return out;
+}
+
+Color ExactRenderer::global_pixel(const Exposure& exposure, int px, int py,
+                                  MatteRanks* mattes) const {
+  const FilmPixel pixel = film_pixel(px, py, radius_);
+  thread_local std::vector<PartFraction> parts;
+  thread_local PixelPassSums shares;
+  shares.clear();
+  ExactValue value{.color = scene_.background, .parts = mattes ? &parts : nullptr};
+  for (std::size_t i = 0; i < exposure.coverages.size(); ++i) {
+    parts.clear();
+    exposure.coverages[i]->add(pixel, value);
+    if (!mattes) continue;
+    for (const PartFraction& p : parts) {
+      if (p.fraction != 0) shares.add(part_id(i, p.part), p.fraction, nullptr);
+    }
+  }
+  // The fractions are of the pixel's area already: the weights sum to 1.
+  if (mattes) *mattes = shares.mattes(1.0, 1.0, false);
+  return value.color;
 }
 
 void ExactRenderer::refuse_work(std::int64_t frame, double work) const {
@@ -249,9 +292,9 @@ Color ExactRenderer::rolled_pixel(const Exposure& exposure, int px, int py, int 
     (axis.rows ? strip.box.y0 : strip.box.x0) = lo;
     (axis.rows ? strip.box.y1 : strip.box.x1) = hi;
     strip.delay = axis.delay(exposure.film, 0.5 * (lo + hi)) * scene_.frame_duration();
-    Color added{};
+    ExactValue added;
     for (const auto& coverage : exposure.coverages) coverage->add(strip, added);
-    return Rgb{added.r, added.g, added.b};
+    return Rgb{added.color.r, added.color.g, added.color.b};
   };
   const double from = axis.along(whole.box.x0, whole.box.y0), step = 2 * radius_ / strips;
   Rgb sum{};

@@ -4,6 +4,7 @@
 #include <span>
 
 #include "core/image.h"
+#include "core/rendered_frame.h"
 
 namespace shutter {
 
@@ -22,11 +23,16 @@ struct FrameStats {
 };
 
 // Something that turns a frame number into a frame: the integrators of
-// render/integrator_registry.h.
+// render/integrator_registry.h. The passes it renders beside the beauty are chosen when it is
+// made (IntegratorSetup::passes).
 class FrameIntegrator {
  public:
   virtual ~FrameIntegrator() = default;
-  virtual Image render(std::int64_t frame, FrameStats* stats = nullptr) const = 0;
+  virtual RenderedFrame render_frame(std::int64_t frame, FrameStats* stats = nullptr) const = 0;
+  // The beauty alone.
+  Image render(std::int64_t frame, FrameStats* stats = nullptr) const {
+    return render_frame(frame, stats).beauty;
+  }
   // Throws InputError for the first of `frames` that render() would refuse, so that a run
   // refuses before it writes anything. Integrators that render every frame they are made for
   // keep this.

@@ -6,6 +6,8 @@
 
 #include "core/hash.h"
 #include "filter/positive_lobe.h"
+#include "render/motion_vectors.h"
+#include "render/pixel_passes.h"
 #include "render/tile_loop.h"
 #include "sampling/pattern_factory.h"
 
@@ -16,6 +18,20 @@ namespace {
 constexpr int packet_side = 4;
 constexpr int packet_size = packet_side * packet_side;
 
+// A finished pixel's passes into the frame's, at `index`.
+void write_passes(const PixelPassSums& sums, double weight, double positive_weight,
+                  bool positive_only, std::size_t samples, std::size_t index,
+                  FramePasses& passes) {
+  if (!passes.vectors.empty()) {
+    passes.vectors[index] = sums.vector(weight, positive_weight, positive_only);
+  }
+  if (!passes.mattes.empty()) {
+    passes.mattes[index] = sums.mattes(weight, positive_weight, positive_only);
+  }
+  if (!passes.samples.empty()) passes.samples[index] = static_cast<float>(samples);
+  if (!passes.depth.empty()) passes.depth[index] = sums.nearest();
+}
+
 }  // namespace
 
 FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& pattern,
@@ -25,18 +41,21 @@ FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& patte
       filter_(filter),
       settings_(settings),
       camera_(geometry.scene().camera, settings.width, settings.height),
-      follows_motion_(pattern.traits().follows_motion && !settings.shutter.instantaneous()) {
+      follows_motion_(pattern.traits().follows_motion && !settings.shutter.instantaneous()),
+      matte_names_(matte_names(geometry.parts())) {
   check_point_count(pattern, static_cast<std::size_t>(settings.samples_per_pixel), "--spp");
 }
 
-Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
+RenderedFrame FrameRenderer::render_frame(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
   const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter);
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
   std::optional<PixelMotionField> motion;
   if (follows_motion_)
     motion.emplace(geometry_.scene(), camera_, traced.exposure(), filter_.radius());
-  Image image(settings_.width, settings_.height);
+  RenderedFrame out{
+      .beauty = Image(settings_.width, settings_.height),
+      .passes = frame_passes(settings_.passes, settings_.width, settings_.height, matte_names_)};
   for_each_tile(TileGrid(settings_.width, settings_.height), meter,
                 [&](const TileRect& tile, TileCounters& counters) {
                   // Grows to the largest packet a thread has seen and stays: no allocation per
@@ -46,17 +65,38 @@ Image FrameRenderer::render(std::int64_t frame, FrameStats* stats) const {
                   for (int by = tile.y0; by < tile.y1; by += packet_side) {
                     for (int bx = tile.x0; bx < tile.x1; bx += packet_side) {
                       render_packet(traced, motion ? &*motion : nullptr, frame, bx, by,
-                                    points.data(), image, counters);
+                                    points.data(), out, counters);
                     }
                   }
                 });
   meter.finish(stats);
-  return image;
+  return out;
+}
+
+void FrameRenderer::add_to_passes(const TracedFrame& traced, const RTCRayHit16& rays, int lane,
+                                  double w, PixelPassSums& sums) const {
+  const PassSet& passes = settings_.passes;
+  const Part* part = traced.scene().part_hit(rays, lane);
+  if (!part) {
+    const MotionVector still{};
+    sums.add(0, w, passes.vectors ? &still : nullptr);
+    return;
+  }
+  const Vec3 hit = traced.tracer().hit_point(rays, lane);
+  const double seen_at = traced.tracer().seen_at(rays, lane);
+  if (passes.depth) sums.add_depth(static_cast<float>(camera_.view_depth(hit, seen_at)));
+  if (!passes.vectors) {
+    sums.add(part->object_id, w, nullptr);
+    return;
+  }
+  const MotionVector motion =
+      sample_motion(camera_, part, hit, seen_at, geometry_.scene().frame_duration());
+  sums.add(part->object_id, w, &motion);
 }
 
 void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionField* motion,
                                   std::int64_t frame, int bx, int by, SamplePoint* lane_points,
-                                  Image& image, TileCounters& counters) const {
+                                  RenderedFrame& out, TileCounters& counters) const {
   const int width = settings_.width, height = settings_.height;
   const auto spp = static_cast<std::size_t>(settings_.samples_per_pixel);
   const double support = 2.0 * filter_.radius();
@@ -67,6 +107,12 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
   double sum[packet_size][3] = {};
   double weight[packet_size] = {};
   PositiveLobe lobes[packet_size];  // only for filters with negative lobes
+  const PassSet& passes = settings_.passes;
+  // Kept by the thread, so that their match lists do not allocate per packet.
+  thread_local PixelPassSums pass_sums[packet_size];
+  if (passes.any()) {
+    for (auto& p : pass_sums) p.clear();
+  }
   const auto pattern_start = FrameMeter::Clock::now();
   // The keys first, in a loop of their own: each is a chain of multiplications, and apart
   // from the pattern calls the sixteen chains run side by side.
@@ -122,11 +168,19 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
       sum[lane][2] += w * c.b;
       weight[lane] += w;
       if (negative_share > 0) lobes[lane].add(c, w);
+      if (passes.any()) add_to_passes(traced, rays, lane, w, pass_sums[lane]);
     }
   }
+  Image& image = out.beauty;
   for (int lane = 0; lane < packet_size; ++lane) {
     const int px = bx + lane % packet_side, py = by + lane / packet_side;
     if (px >= width || py >= height) continue;
+    if (passes.any()) {
+      const bool positive_only = negative_share > 0 &&
+                                 takes_positive_lobe(weight[lane], lobes[lane], negative_share);
+      write_passes(pass_sums[lane], weight[lane], lobes[lane].weight, positive_only, placed[lane],
+                   static_cast<std::size_t>(py) * width + px, out.passes);
+    }
     if (negative_share > 0) {
       image.at(px, py) = guarded_estimate(sum[lane], weight[lane], lobes[lane], negative_share)
                              .value_or(geometry_.scene().background);

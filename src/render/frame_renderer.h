@@ -3,10 +3,12 @@
 #include <cstdint>
 
 #include "core/image.h"
+#include "core/pass_set.h"
 #include "filter/pixel_filter.h"
 #include "filter/shutter.h"
 #include "render/frame_integrator.h"
 #include "render/pixel_motion_field.h"
+#include "render/pixel_passes.h"
 #include "render/scene_geometry.h"
 #include "render/traced_frame.h"
 #include "sampling/pattern.h"
@@ -20,6 +22,7 @@ struct RenderSettings {
   int samples_per_pixel = 16;
   std::uint64_t seed = 0;
   Shutter shutter = Shutter::from_angle(0);
+  PassSet passes;  // written beside the beauty
 };
 
 // The `pattern` integrator (docs/design.md, the frame equation): each pixel takes n points of the
@@ -32,15 +35,18 @@ class FrameRenderer final : public FrameIntegrator {
   FrameRenderer(const SceneGeometry& geometry, const Pattern& pattern, const PixelFilter& filter,
                 const RenderSettings& settings);
 
-  Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
+  RenderedFrame render_frame(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
   const RenderSettings& settings() const { return settings_; }
 
  private:
+  // What lane `lane` of a traced packet adds, at filter weight w, to its pixel's passes.
+  void add_to_passes(const TracedFrame& traced, const RTCRayHit16& rays, int lane, double w,
+                     PixelPassSums& sums) const;
   // One 4x4 block of pixels from (bx, by): its points, traced as one packet per sample index,
   // filtered into the image.
   void render_packet(const TracedFrame& traced, const PixelMotionField* motion, std::int64_t frame,
-                     int bx, int by, SamplePoint* lane_points, Image& image,
+                     int bx, int by, SamplePoint* lane_points, RenderedFrame& out,
                      TileCounters& counters) const;
 
   const SceneGeometry& geometry_;
@@ -49,6 +55,7 @@ class FrameRenderer final : public FrameIntegrator {
   RenderSettings settings_;
   Camera camera_;
   bool follows_motion_;  // whether each pixel's points follow its motion (--space-time motion)
+  std::shared_ptr<const std::vector<std::string>> matte_names_;
 };
 
 }  // namespace shutter

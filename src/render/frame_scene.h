@@ -42,7 +42,6 @@ class FrameScene {
     return part->varies ? part->hits->color(rays, lane) : part->color;
   }
 
- private:
   // The part lane `lane` hit, or null for the background.
   const Part* part_hit(const RTCRayHit16& rays, int lane) const {
     const unsigned geom = rays.hit.geomID[lane];
@@ -50,6 +49,8 @@ class FrameScene {
     const unsigned inst = rays.hit.instID[0][lane];
     return &parts_[part_of_geometry_[inst != RTC_INVALID_GEOMETRY_ID ? inst : geom]];
   }
+
+ private:
 
   const SceneGeometry& geometry_;
   const std::vector<Part>& parts_;

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "render/corner_refiner.h"
 #include "render/exact_renderer.h"
+#include "render/part.h"
 #include "render/progressive_refiner.h"
 
 namespace shutter {
@@ -11,6 +12,13 @@ namespace {
 
 std::string supports_everything(const IntegratorSetup&) {
   return "";
+}
+
+// "" when the setup asks for no pass beyond `available`, else which it cannot write and why.
+std::string passes_beyond(const IntegratorSetup& s, const PassSet& available,
+                          const std::string& why) {
+  const std::string missing = missing_passes(s.settings.passes, available);
+  return missing.empty() ? "" : "it does not write --passes " + missing + ": " + why;
 }
 
 }  // namespace
@@ -26,6 +34,13 @@ const NamedTable<IntegratorEntry>& refiners() {
           return "--refiner corners reconstructs each pixel's own square: it needs --filter "
                  "box with radius 0.5";
         },
+        .passes_unsupported =
+            [](const IntegratorSetup& s) {
+              return passes_beyond(s, {},
+                                   "its pixels are interpolated from lattice corners that "
+                                   "neighbouring pixels share, not averaged from samples of "
+                                   "their own; use --refiner progressive");
+            },
         .make =
             [](const IntegratorSetup& s) {
               return std::make_unique<CornerRefiner>(s.geometry, s.settings, s.adaptive);
@@ -33,6 +48,13 @@ const NamedTable<IntegratorEntry>& refiners() {
        {.name = "progressive",
         .help = "more points of each pixel's progressive pattern where needed",
         .unsupported = supports_everything,
+        .passes_unsupported =
+            [](const IntegratorSetup& s) {
+              return passes_beyond(s, {.samples = true},
+                                   "it traces its rounds as packets of many pixels' samples "
+                                   "and keeps only their values; --integrator pattern writes "
+                                   "them");
+            },
         .make = [](const IntegratorSetup& s) {
           return std::make_unique<ProgressiveRefiner>(s.geometry, s.pattern, s.filter, s.settings,
                                                       s.adaptive);
@@ -46,6 +68,7 @@ const NamedTable<IntegratorEntry>& integrators() {
       {{.name = "pattern",
         .help = "samples from --pattern over each pixel's filter support and the shutter",
         .unsupported = supports_everything,
+        .passes_unsupported = supports_everything,
         .make =
             [](const IntegratorSetup& s) {
               return std::make_unique<FrameRenderer>(s.geometry, s.pattern, s.filter, s.settings);
@@ -57,6 +80,10 @@ const NamedTable<IntegratorEntry>& integrators() {
             [](const IntegratorSetup& s) {
               return refiners().at(s.adaptive.refiner).unsupported(s);
             },
+        .passes_unsupported =
+            [](const IntegratorSetup& s) {
+              return refiners().at(s.adaptive.refiner).passes_unsupported(s);
+            },
         .make = [](const IntegratorSetup& s) { return refiners().at(s.adaptive.refiner).make(s); }},
        {.name = "exact",
         .help = "analytic areas, the reference of every error figure",
@@ -66,11 +93,23 @@ const NamedTable<IntegratorEntry>& integrators() {
             [](const IntegratorSetup& s) {
               return ExactRenderer::unsupported(s.geometry.scene(), s.filter);
             },
+        .passes_unsupported =
+            [](const IntegratorSetup& s) {
+              if (s.geometry.scene().camera.readout.rolls() && s.settings.passes.cryptomatte) {
+                return std::string(
+                    "it does not write --passes cryptomatte under a rolling shutter: its strips "
+                    "across the readout are refined by colour, not by each part's share");
+              }
+              return passes_beyond(s, {.cryptomatte = true},
+                                   "it takes no samples: it has no sample counts, no sampled "
+                                   "motion to average into vectors and no hits to take depth "
+                                   "from");
+            },
         .make =
             [](const IntegratorSetup& s) {
-              return std::make_unique<ExactRenderer>(s.geometry.scene(), s.settings.width,
-                                                     s.settings.height, s.settings.shutter,
-                                                     s.filter, s.tolerance);
+              return std::make_unique<ExactRenderer>(
+                  s.geometry.scene(), s.settings.width, s.settings.height, s.settings.shutter,
+                  s.filter, s.tolerance, s.settings.passes, matte_names(s.geometry.parts()));
             }}});
   return table;
 }
@@ -81,6 +120,9 @@ std::unique_ptr<FrameIntegrator> make_integrator(const std::string& name,
   if (const std::string why = entry.unsupported(setup); !why.empty()) {
     throw InputError(setup.geometry.scene().source + ": --integrator " + name +
                      " cannot render this: " + why);
+  }
+  if (const std::string why = entry.passes_unsupported(setup); !why.empty()) {
+    throw InputError("--integrator " + name + ": " + why);
   }
   return entry.make(setup);
 }

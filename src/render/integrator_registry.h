@@ -34,6 +34,8 @@ struct IntegratorEntry {
   bool maps_refinement = false;  // whether it fills FrameStats::refinement_map
   bool traces_rays = true;       // whether it builds Embree's scene of each frame's motion
   std::function<std::string(const IntegratorSetup&)> unsupported;
+  // Why it cannot write the passes settings.passes asks for ("" when it can).
+  std::function<std::string(const IntegratorSetup&)> passes_unsupported;
   std::function<std::unique_ptr<FrameIntegrator>(const IntegratorSetup&)> make;
 };
 
@@ -41,7 +43,7 @@ const NamedTable<IntegratorEntry>& integrators();  // --integrator
 const NamedTable<IntegratorEntry>& refiners();     // --refiner, of the adaptive integrator
 
 // The integrator `name` made for the setup; InputError for an unknown name or when the
-// integrator cannot render the setup, with its reason.
+// integrator cannot render the setup or write its passes, with the reason.
 std::unique_ptr<FrameIntegrator> make_integrator(const std::string& name,
                                                  const IntegratorSetup& setup);
 

@@ -53,6 +53,7 @@ class PacketTracer {
         close_(exposure.close),
         span_open_(span.open),
         per_span_(span.close > span.open ? 1 / (span.close - span.open) : 0),
+        span_length_(span.close - span.open),
         frame_duration_(frame_duration),
         rolling_(camera.rolling() && span.close > span.open),
         origin_(ray_origin(scene, camera)) {}
@@ -87,6 +88,18 @@ class PacketTracer {
   // Intersects a packet whose `valid` lanes (-1; the others 0) were prepared: for callers
   // that read the hits themselves, as the pattern integrator reads only colours.
   void intersect(const int* valid, RTCRayHit16& rays) const;
+
+  // Where the ray of lane `lane` of an intersected packet hit (world space), and when
+  // (seconds): what the motion-vector pass follows from.
+  Vec3 hit_point(const RTCRayHit16& rays, int lane) const {
+    const double t = rays.ray.tfar[lane];
+    return {origin_.x + rays.ray.org_x[lane] + t * rays.ray.dir_x[lane],
+            origin_.y + rays.ray.org_y[lane] + t * rays.ray.dir_y[lane],
+            origin_.z + rays.ray.org_z[lane] + t * rays.ray.dir_z[lane]};
+  }
+  double seen_at(const RTCRayHit16& rays, int lane) const {
+    return span_open_ + rays.ray.time[lane] * span_length_;
+  }
 
   // Any number of samples, in consecutive packets: callers order them so that neighbours in
   // the list are neighbours on the film.
@@ -146,6 +159,7 @@ class PacketTracer {
   const Shutter& shutter_;
   double open_, close_;          // the first line's exposure, seconds
   double span_open_, per_span_;  // the frame's span: its start and 1 / its length
+  double span_length_;
   double frame_duration_;
   bool rolling_;
   Vec3 origin_;

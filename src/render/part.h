@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/color.h"
+#include "core/vec3.h"
 
 namespace shutter {
 
@@ -21,6 +23,15 @@ class PartHits {
   virtual std::uint32_t signature(const RTCRayHit16& rays, int lane) const = 0;
 };
 
+// How a part's surface moves: where the point of it that lies at world position `p` at time
+// `from` (seconds) lies at time `to`. What the motion-vector pass follows (docs/passes.md);
+// parts that never move have none.
+class PartMotion {
+ public:
+  virtual ~PartMotion() = default;
+  virtual Vec3 moved(const Vec3& p, double from, double to) const = 0;
+};
+
 // One named piece of an object with an object id of its own: a wheel's hub, rim or spokes, a
 // fence's pickets, a checkerboard.
 struct Part {
@@ -30,7 +41,14 @@ struct Part {
   // Null for a part whose hits are all alike (signature 0).
   std::shared_ptr<const PartHits> hits;
   bool varies = false;  // colour comes from `hits`, not `color`
+  std::shared_ptr<const PartMotion> motion;  // null for a part that never moves
 };
+
+// The name compositors pick a part's matte by: "wheel[0].spokes" becomes "wheel0/spokes",
+// "checkerboard[1]" becomes "checkerboard1".
+std::string matte_name(const std::string& part_name);
+// Every part's matte name, indexed by object id (index 0, the background's, is empty).
+std::shared_ptr<const std::vector<std::string>> matte_names(const std::vector<Part>& parts);
 
 // Quads of two triangles each, primitive 2i and 2i+1 belonging to quad i: a hit's signature is
 // the quad's index (which spoke, which picket).

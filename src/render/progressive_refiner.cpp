@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "filter/positive_lobe.h"
+#include "render/pixel_passes.h"
 #include "render/refinement_criteria.h"
 #include "render/tile_loop.h"
 #include "render/traced_frame.h"
@@ -82,7 +83,7 @@ class ProgressiveFrame {
   }
 
   void choose_refining_pixels();
-  void refinement_phase(FrameMeter& meter, Image& image, Image* map);
+  void refinement_phase(FrameMeter& meter, RenderedFrame& out, Image* map);
 
  private:
   TileGrid grid() const { return {width_, height_}; }
@@ -220,7 +221,9 @@ void ProgressiveFrame::choose_refining_pixels() {
 // sooner. A pixel's own samples agreeing must not: in a motion trail that covers a tenth of a
 // pixel's shutter, 16 samples all miss it often enough to leave an error floor no max_spp
 // lowers (docs/adaptive.md).
-void ProgressiveFrame::refinement_phase(FrameMeter& meter, Image& image, Image* map) {
+void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, Image* map) {
+  Image& image = out.beauty;
+  std::vector<float>& samples = out.passes.samples;
   RefinementCriteria variance_only{.contrast = false,
                                    .variance = true,
                                    .object = false,
@@ -252,6 +255,7 @@ void ProgressiveFrame::refinement_phase(FrameMeter& meter, Image& image, Image* 
                                                 static_cast<float>(s.sum[2] / s.weight)}
                                         : background;
         }
+        if (!samples.empty()) samples[index(x, y)] = static_cast<float>(s.count);
         if (map) {
           const float depth = most_ > initial_
                                   ? static_cast<float>(s.count - c_.adaptive.initial_spp) /
@@ -288,24 +292,25 @@ ProgressiveRefiner::ProgressiveRefiner(const SceneGeometry& geometry, const Patt
 
 ProgressiveRefiner::~ProgressiveRefiner() = default;
 
-Image ProgressiveRefiner::render(std::int64_t frame, FrameStats* stats) const {
+RenderedFrame ProgressiveRefiner::render_frame(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
   const RenderSettings& s = config_.settings;
   const TracedFrame traced(config_.geometry, camera_, s.shutter, frame, meter);
   const auto pixels = pixel_buffers_.take();
   ProgressiveFrame work(config_, traced.tracer(), frame, *pixels);
-  Image image(s.width, s.height);
+  RenderedFrame out{.beauty = Image(s.width, s.height),
+                    .passes = frame_passes(s.passes, s.width, s.height, nullptr)};
   Image map = config_.adaptive.record_map ? Image(s.width, s.height) : Image();
   work.initial_phase(meter);
   work.choose_refining_pixels();
-  work.refinement_phase(meter, image, config_.adaptive.record_map ? &map : nullptr);
+  work.refinement_phase(meter, out, config_.adaptive.record_map ? &map : nullptr);
   meter.finish(stats);
   if (stats) {
     stats->possible_samples = static_cast<std::uint64_t>(s.width) * s.height *
                               static_cast<std::uint64_t>(config_.adaptive.max_spp);
     stats->refinement_map = std::move(map);
   }
-  return image;
+  return out;
 }
 
 }  // namespace shutter

@@ -31,7 +31,7 @@ class ProgressiveRefiner final : public FrameIntegrator {
                      const AdaptiveSettings& adaptive);
   ~ProgressiveRefiner() override;
 
-  Image render(std::int64_t frame, FrameStats* stats = nullptr) const override;
+  RenderedFrame render_frame(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
   // What the per-frame work reads: the refiner's configuration.
   struct Config {

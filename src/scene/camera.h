@@ -63,6 +63,11 @@ class Camera {
     const auto& c = std::get<PinholeProjection>(desc_.projection);
     return dot(p - (c.position + desc_.velocity * time), forward_);
   }
+  // How far p lies along the view at `time`, for ordering surfaces: the pinhole's depth();
+  // for the orthographic camera, how far below where its rays start.
+  double view_depth(const Vec3& p, double time) const {
+    return orthographic_ ? orthographic_start_z - p.z : depth(p, time);
+  }
   // Where world point p lands on the film at `time`: the inverse of ray(). The orthographic
   // camera ignores z; for the pinhole, p must lie in front (depth > 0).
   Point2 project(const Vec3& p, double time) const {

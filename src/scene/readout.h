@@ -25,6 +25,8 @@ const NamedTable<ReadoutOrder>& readout_orders();
 struct Readout {
   std::string order = "none";
   double skew = 0;
+  // Whether lines open at different times (Camera::rolling() for any camera).
+  bool rolls() const { return order != "none" && skew > 0; }
 };
 
 // Why a readout cannot be: a skew without a rolling order ("" when it can be). The order's
