@@ -10,7 +10,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libmurmurhash-dev
-  fonts-dejavu-core gnuplot-nox
+  fonts-dejavu-core gnuplot-nox blender
   clang libclang-rt-14-dev
   slurm-wlm munge
 )

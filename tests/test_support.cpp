@@ -30,7 +30,11 @@ TempDir::~TempDir() {
 }
 
 CommandResult run_shutter(const std::string& arguments, const std::string& setup) {
-  const std::string command = setup + " exec " + SHUTTER_BINARY + " " + arguments + " 2>&1";
+  return run_command(setup + " exec " + SHUTTER_BINARY + " " + arguments);
+}
+
+CommandResult run_command(const std::string& shell_command) {
+  const std::string command = shell_command + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run " + command);
   CommandResult result;

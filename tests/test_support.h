@@ -40,6 +40,8 @@ struct CommandResult {
 // Runs the shutter binary with `arguments` (shell-quoted by the caller), after the shell
 // commands in `setup` (resource limits, signal dispositions) when given.
 CommandResult run_shutter(const std::string& arguments, const std::string& setup = "");
+// Runs a shell command, its stderr with its stdout.
+CommandResult run_command(const std::string& shell_command);
 
 // Runs shutter and expects it to refuse the input: exit status 2 and a message saying `says`.
 inline CommandResult expect_refused(const std::string& arguments, const std::string& says) {

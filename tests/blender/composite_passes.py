@@ -3,7 +3,9 @@
 # vector pass. Run headless:
 #   blender -b --factory-startup --python composite_passes.py -- IN.exr W H MATTE_NAME OUT_DIR
 # for an IN.exr of W x H pixels (Blender knows a multi-layer file's size only once its
-# compositor has read it) writes OUT_DIR/matte.exr (the matte, in R, G, B) and OUT_DIR/vector_blur.exr.
+# compositor has read it) writes OUT_DIR/matte.exr (the matte, in R, G, B) where the file has
+# a Cryptomatte layer, and OUT_DIR/vector_blur.exr (its beauty blurred over a frame interval)
+# where it has the vectors and depth passes.
 import sys
 
 import bpy
@@ -36,15 +38,14 @@ if matte.bl_rna.properties["layer_name"].enum_items:  # the file has a Cryptomat
     tree.links.new(picture.outputs["Combined"], matte.inputs["Image"])
     outputs["matte"] = matte.outputs["Matte"]
 
-if "Vector" in picture.outputs:
+# Vector Blur orders surfaces by depth: with one depth for all it blurs nothing.
+if "Vector" in picture.outputs and "depth" in picture.outputs:
     blur = tree.nodes.new("CompositorNodeVecBlur")
     blur.samples = 64
     blur.factor = 1.0
     blur.use_curved = False
-    depth = tree.nodes.new("CompositorNodeValue")
-    depth.outputs[0].default_value = 1.0
     tree.links.new(picture.outputs["Combined"], blur.inputs["Image"])
-    tree.links.new(depth.outputs[0], blur.inputs["Z"])
+    tree.links.new(picture.outputs["depth"], blur.inputs["Z"])
     tree.links.new(picture.outputs["Vector"], blur.inputs["Speed"])
     outputs["vector_blur"] = blur.outputs["Image"]
 
