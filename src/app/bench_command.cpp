@@ -138,14 +138,37 @@ void run_matrix(const BenchOptions& o, int threads) {
   write_whole_file(o.output, csv.str());
 }
 
+// The modes that replace the matrix, each a flag.
+struct BenchMode {
+  std::string name;
+  std::string help;
+  bool BenchOptions::*flag;
+  void (*run)(const BenchOptions&);
+};
+
+const std::vector<BenchMode>& bench_modes() {
+  static const std::vector<BenchMode> modes{
+      {"--efficiency", "Instead: the renderer against a bare Embree packet loop, phases and memory",
+       &BenchOptions::efficiency, run_efficiency_bench},
+      {"--against-pbrt", "Instead: time to pbrt-v3's errors on scenes/benchmark_wheel.toml",
+       &BenchOptions::against_pbrt, run_pbrt_comparison},
+      {"--rolling", "Instead: rolling shutters' time per frame against the global one, and "
+                    "their errors",
+       &BenchOptions::rolling, run_rolling_bench},
+      {"--passes", "Instead: the compositing passes' render and encoding time against the beauty "
+                   "alone, and their memory",
+       &BenchOptions::passes, run_passes_bench}};
+  return modes;
+}
+
 void run_bench(const BenchOptions& o) {
   check_can_write("-o", o.output);
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
-  if (o.efficiency) return run_efficiency_bench(o);
-  if (o.against_pbrt) return run_pbrt_comparison(o);
-  if (o.rolling) return run_rolling_bench(o);
+  for (const BenchMode& mode : bench_modes()) {
+    if (o.*mode.flag) return mode.run(o);
+  }
   run_matrix(o, threads);
 }
 
@@ -160,13 +183,7 @@ void add_bench_command(CLI::App& app, CommandAction& action) {
   cmd->add_flag("--full", o->full,
                 "The larger matrix docs/performance.md's charts come from (320x180, every pattern, "
                 "1-256 spp)");
-  cmd->add_flag("--efficiency", o->efficiency,
-                "Instead: the renderer against a bare Embree packet loop, phases and memory");
-  cmd->add_flag("--against-pbrt", o->against_pbrt,
-                "Instead: time to pbrt-v3's errors on scenes/benchmark_wheel.toml");
-  cmd->add_flag("--rolling", o->rolling,
-                "Instead: rolling shutters' time per frame against the global one, and their "
-                "errors");
+  for (const BenchMode& mode : bench_modes()) cmd->add_flag(mode.name, o.get()->*mode.flag, mode.help);
   cmd->add_option("--scenes", o->scenes_dir, "Folder of the scenes")->capture_default_str();
   cmd->add_option("--cache", o->cache, "Folder for cached stochastic references")
       ->capture_default_str();

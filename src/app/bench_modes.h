@@ -11,6 +11,7 @@ struct BenchOptions {
   bool efficiency = false;
   bool against_pbrt = false;
   bool rolling = false;
+  bool passes = false;
   std::string scenes_dir = "scenes";
   std::string cache = "bench-cache";
   int threads = 0;
@@ -29,5 +30,9 @@ void run_pbrt_comparison(const BenchOptions& options);
 // `shutter bench --rolling`: time per frame under rolling shutters against the global one at
 // equal samples, and each readout's RMSE against its own exact reference.
 void run_rolling_bench(const BenchOptions& options);
+
+// `shutter bench --passes`: render and encoding time of the compositing passes against the
+// beauty alone, and their memory.
+void run_passes_bench(const BenchOptions& options);
 
 }  // namespace shutter

@@ -36,27 +36,18 @@ BenchMethod sobol(int spp) {
   return method;
 }
 
-// Seconds a frame of each readout over frames 0 to timed_frames − 1, the fastest of
-// timed_passes, the readouts' passes taken in turn so that the machine's drift touches them
-// alike. Over a second of the animation, not just the two frames the errors are measured on:
-// a rolling shutter changes the picture, and what a frame costs depends on what it shows.
+// Seconds a frame of each readout over frames 0 to timed_frames − 1: over a second of the
+// animation, not just the two frames the errors are measured on, since a rolling shutter
+// changes the picture, and what a frame costs depends on what it shows.
 std::vector<double> seconds_per_frame(const BenchMethod& method,
                                       const std::vector<std::unique_ptr<ReadoutRun>>& runs) {
   std::vector<BenchIntegrator> integrators;
+  std::vector<const FrameIntegrator*> timed;
   for (const auto& run : runs) {
     integrators.push_back(make_bench_integrator(method, run->bench, run->geometry));
-    integrators.back().integrator->render(0);  // untimed, as run_bench_method's first frame
+    timed.push_back(integrators.back().integrator.get());
   }
-  std::vector<double> best(runs.size(), std::numeric_limits<double>::infinity());
-  for (int pass = 0; pass < timed_passes; ++pass) {
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      const auto start = std::chrono::steady_clock::now();
-      for (int f = 0; f < timed_frames; ++f) integrators[i].integrator->render(f);
-      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-      best[i] = std::min(best[i], took.count() / timed_frames);
-    }
-  }
-  return best;
+  return interleaved_seconds_per_frame(timed, timed_frames, timed_passes);
 }
 
 }  // namespace

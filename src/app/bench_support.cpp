@@ -134,4 +134,19 @@ BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
   return r;
 }
 
+std::vector<double> interleaved_seconds_per_frame(
+    const std::vector<const FrameIntegrator*>& integrators, int frames, int passes) {
+  for (const FrameIntegrator* integrator : integrators) integrator->render(0);
+  std::vector<double> best(integrators.size(), std::numeric_limits<double>::infinity());
+  for (int pass = 0; pass < passes; ++pass) {
+    for (std::size_t i = 0; i < integrators.size(); ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      for (int f = 0; f < frames; ++f) integrators[i]->render(f);
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+      best[i] = std::min(best[i], took.count() / frames);
+    }
+  }
+  return best;
+}
+
 }  // namespace shutter

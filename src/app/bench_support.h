@@ -73,4 +73,10 @@ BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
 
 double process_cpu_seconds();
 
+// Seconds a frame each integrator takes over frames 0 to frames − 1, the fastest of `passes`
+// passes, the integrators' passes taken in turn so that the machine's drift touches them
+// alike; each renders frame 0 once untimed first, as run_bench_method's first frame.
+std::vector<double> interleaved_seconds_per_frame(
+    const std::vector<const FrameIntegrator*>& integrators, int frames, int passes);
+
 }  // namespace shutter

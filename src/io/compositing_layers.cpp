@@ -26,8 +26,10 @@ class ChannelWriter {
     const std::size_t stride = out_.channels.size();
     const std::size_t pixels = static_cast<std::size_t>(out_.width) * out_.height;
     out_.values.resize(pixels * stride);
-    for (const Layer& layer : layers_) {
-      for (std::size_t i = 0; i < pixels; ++i) layer.fill(i, &out_.values[i * stride + layer.first]);
+    // Pixel by pixel, so that the interleaved values are written in one pass.
+    for (std::size_t i = 0; i < pixels; ++i) {
+      float* pixel = &out_.values[i * stride];
+      for (const Layer& layer : layers_) layer.fill(i, pixel + layer.first);
     }
   }
 

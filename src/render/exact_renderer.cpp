@@ -189,7 +189,8 @@ Color ExactRenderer::global_pixel(const Exposure& exposure, int px, int py,
     exposure.coverages[i]->add(pixel, value);
     if (!mattes) continue;
     for (const PartFraction& p : parts) {
-      if (p.fraction != 0) shares.add(part_id(i, p.part), p.fraction, nullptr);
+      const std::uint32_t id = part_id(i, p.part);
+      if (p.fraction != 0 && id != 0) shares.add(id, p.fraction);
     }
   }
   // The fractions are of the pixel's area already: the weights sum to 1.

@@ -18,20 +18,6 @@ namespace {
 constexpr int packet_side = 4;
 constexpr int packet_size = packet_side * packet_side;
 
-// A finished pixel's passes into the frame's, at `index`.
-void write_passes(const PixelPassSums& sums, double weight, double positive_weight,
-                  bool positive_only, std::size_t samples, std::size_t index,
-                  FramePasses& passes) {
-  if (!passes.vectors.empty()) {
-    passes.vectors[index] = sums.vector(weight, positive_weight, positive_only);
-  }
-  if (!passes.mattes.empty()) {
-    passes.mattes[index] = sums.mattes(weight, positive_weight, positive_only);
-  }
-  if (!passes.samples.empty()) passes.samples[index] = static_cast<float>(samples);
-  if (!passes.depth.empty()) passes.depth[index] = sums.nearest();
-}
-
 }  // namespace
 
 FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& pattern,
@@ -73,25 +59,40 @@ RenderedFrame FrameRenderer::render_frame(std::int64_t frame, FrameStats* stats)
   return out;
 }
 
-void FrameRenderer::add_to_passes(const TracedFrame& traced, const RTCRayHit16& rays, int lane,
-                                  double w, PixelPassSums& sums) const {
+void FrameRenderer::add_to_passes(const TracedFrame& traced, const Part* part,
+                                  const RTCRayHit16& rays, int lane, double w,
+                                  PixelPassSums& sums) const {
   const PassSet& passes = settings_.passes;
-  const Part* part = traced.scene().part_hit(rays, lane);
-  if (!part) {
-    const MotionVector still{};
-    sums.add(0, w, passes.vectors ? &still : nullptr);
+  if (!passes.vectors && !passes.depth) {
+    sums.add(part->object_id, w);
     return;
   }
   const Vec3 hit = traced.tracer().hit_point(rays, lane);
   const double seen_at = traced.tracer().seen_at(rays, lane);
   if (passes.depth) sums.add_depth(static_cast<float>(camera_.view_depth(hit, seen_at)));
-  if (!passes.vectors) {
-    sums.add(part->object_id, w, nullptr);
-    return;
+  if (passes.vectors) {
+    sums.add(part->object_id, w, hit, seen_at);
+  } else {
+    sums.add(part->object_id, w);
   }
-  const MotionVector motion =
-      sample_motion(camera_, part, hit, seen_at, geometry_.scene().frame_duration());
-  sums.add(part->object_id, w, &motion);
+}
+
+void FrameRenderer::write_passes(const PixelPassSums& sums, double weight, double positive_weight,
+                                 bool positive_only, std::size_t samples, std::size_t index,
+                                 FramePasses& passes) const {
+  if (!passes.vectors.empty()) {
+    const double interval = geometry_.scene().frame_duration();
+    passes.vectors[index] = sums.vector(
+        weight, positive_weight, positive_only,
+        [&](std::uint32_t object, const Vec3& point, double time) {
+          return sample_motion(camera_, &geometry_.parts()[object - 1], point, time, interval);
+        });
+  }
+  if (!passes.mattes.empty()) {
+    passes.mattes[index] = sums.mattes(weight, positive_weight, positive_only);
+  }
+  if (!passes.samples.empty()) passes.samples[index] = static_cast<float>(samples);
+  if (!passes.depth.empty()) passes.depth[index] = sums.nearest();
 }
 
 void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionField* motion,
@@ -109,9 +110,13 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
   PositiveLobe lobes[packet_size];  // only for filters with negative lobes
   const PassSet& passes = settings_.passes;
   // Kept by the thread, so that their match lists do not allocate per packet.
-  thread_local PixelPassSums pass_sums[packet_size];
-  if (passes.any()) {
-    for (auto& p : pass_sums) p.clear();
+  thread_local PixelPassSums thread_sums[packet_size];
+  // Taken once: every use of a thread_local goes through its initialisation check.
+  PixelPassSums* const pass_sums = thread_sums;
+  // The sample count is known without looking at the samples.
+  const bool per_sample = passes.vectors || passes.cryptomatte || passes.depth;
+  if (per_sample) {
+    for (int lane = 0; lane < packet_size; ++lane) pass_sums[lane].clear();
   }
   const auto pattern_start = FrameMeter::Clock::now();
   // The keys first, in a loop of their own: each is a chain of multiplications, and apart
@@ -162,13 +167,14 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
       const double w =
           plain_mean ? 1.0
                      : filter_.weight(support_offset(p.x, support), support_offset(p.y, support));
-      const Color c = traced.scene().color(rays, lane);
+      const Part* part = traced.scene().part_hit(rays, lane);
+      const Color c = traced.scene().color_of(part, rays, lane);
       sum[lane][0] += w * c.r;
       sum[lane][1] += w * c.g;
       sum[lane][2] += w * c.b;
       weight[lane] += w;
       if (negative_share > 0) lobes[lane].add(c, w);
-      if (passes.any()) add_to_passes(traced, rays, lane, w, pass_sums[lane]);
+      if (per_sample && part) add_to_passes(traced, part, rays, lane, w, pass_sums[lane]);
     }
   }
   Image& image = out.beauty;

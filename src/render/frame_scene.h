@@ -37,7 +37,10 @@ class FrameScene {
   // Only the colour of lane `lane`: all the pattern integrator needs, inline because it is
   // asked once per sample.
   Color color(const RTCRayHit16& rays, int lane) const {
-    const Part* part = part_hit(rays, lane);
+    return color_of(part_hit(rays, lane), rays, lane);
+  }
+  // The same for a lane whose part_hit() the caller has.
+  Color color_of(const Part* part, const RTCRayHit16& rays, int lane) const {
     if (!part) return background_;
     return part->varies ? part->hits->color(rays, lane) : part->color;
   }

@@ -1,42 +1,27 @@
 #include "render/pixel_passes.h"
 
-#include <algorithm>
-
 namespace shutter {
-
-namespace {
-
-float ratio(double sum, double weight) {
-  return weight != 0 ? static_cast<float>(sum / weight) : 0.0f;
-}
-
-}  // namespace
-
-MotionVector PixelPassSums::vector(double weight, double positive_weight,
-                                   bool positive_only) const {
-  float v[4];
-  for (int i = 0; i < 4; ++i) {
-    v[i] = positive_only ? ratio(vector_[i].positive, positive_weight)
-                         : ratio(vector_[i].all, weight);
-  }
-  return {v[0], v[1], v[2], v[3]};
-}
 
 MatteRanks PixelPassSums::mattes(double weight, double positive_weight,
                                  bool positive_only) const {
-  std::vector<PartShare> shares;
-  shares.reserve(weights_.size());
-  for (const ObjectWeight& o : weights_) {
-    shares.push_back({o.object, positive_only ? ratio(o.weight.positive, positive_weight)
-                                              : ratio(o.weight.all, weight)});
-  }
-  // Largest first; equal shares by object id, so that the order never depends on which
-  // sample came first.
-  std::ranges::sort(shares, [](const PartShare& a, const PartShare& b) {
-    return a.coverage != b.coverage ? a.coverage > b.coverage : a.object < b.object;
-  });
+  // The largest shares by selection, a rank at a time: a pixel holds a few parts, and sorting
+  // them would allocate. Equal shares go by object id, so that the order never depends on
+  // which sample came first.
   MatteRanks ranks{};
-  std::copy_n(shares.begin(), std::min<std::size_t>(shares.size(), matte_ranks), ranks.begin());
+  auto before = [](const PartShare& a, const PartShare& b) {
+    return a.coverage != b.coverage ? a.coverage > b.coverage : a.object < b.object;
+  };
+  for (int rank = 0; rank < matte_ranks; ++rank) {
+    PartShare best{};
+    for (const PartSums& p : parts_) {
+      const PartShare candidate{
+          p.object, static_cast<float>(share_of(p, weight, positive_weight, positive_only))};
+      const bool taken = rank > 0 && !before(ranks[rank - 1], candidate);
+      if (!taken && (best.object == 0 || before(candidate, best))) best = candidate;
+    }
+    if (best.object == 0) break;
+    ranks[rank] = best;
+  }
   return ranks;
 }
 
