@@ -150,25 +150,32 @@ TEST(Hardening, AThousandFramesASecondSurviveTheRoundTrip) {
 
 // The RMSE of `scene`'s frame 3 at 64x36 rendered with Sobol' 64 spp against the exact
 // reference, both rendered by the binary from a scene text.
+// Frame 3 of `scene` at 64x36 through a 360° shutter, rendered with `how` (shutter render's
+// options) into the folder; the image it wrote.
+Image frame_three(const testing::TempDir& dir, const std::string& name, const std::string& scene,
+                  const std::string& how) {
+  std::ofstream(dir / (name + ".toml")) << scene;
+  const auto r = testing::run_shutter("render " + (dir / (name + ".toml")) +
+                                      " --frames 3 --resolution 64x36 --shutter-angle 360 -q " +
+                                      how + " -o " + (dir / (name + "_%04d.exr")));
+  EXPECT_EQ(r.status, 0) << r.output;
+  return read_image(dir / (name + "_0003.exr"));
+}
+
+constexpr const char* sobol_64 = "--pattern sobol --spp 64";
+
 double sampled_against_exact(const testing::TempDir& dir, const std::string& name,
                              const std::string& scene) {
-  std::ofstream(dir / (name + ".toml")) << scene;
-  const std::string render = "render " + (dir / (name + ".toml")) +
-                             " --frames 3 --resolution 64x36 --shutter-angle 360 -q ";
-  const auto sampled = testing::run_shutter(render + "--pattern sobol --spp 64 -o " +
-                                            (dir / (name + "_s_%04d.exr")));
-  const auto exact =
-      testing::run_shutter(render + "--integrator exact -o " + (dir / (name + "_e_%04d.exr")));
-  EXPECT_EQ(sampled.status, 0) << sampled.output;
-  EXPECT_EQ(exact.status, 0) << exact.output;
-  return frame_error(read_image(dir / (name + "_s_0003.exr")),
-                     read_image(dir / (name + "_e_0003.exr")))
+  return frame_error(frame_three(dir, name + "_s", scene, sobol_64),
+                     frame_three(dir, name + "_e", scene, "--integrator exact"))
       .rmse;
 }
 
 // Float rays and geometry far from the origin: a wheel a million units out, camera beside it,
 // gave RMSE 0.095 against exact (0.003 at the origin), and a wheel a micron across there
-// rendered as background. Embree's space is now centred on the camera.
+// rendered as background. Embree's space is now centred on the camera. The three frames show
+// one picture, so the origin's exact frame is the reference of all three (the exact integrator
+// itself loses digits on the micron wheel a million units out and slows to a crawl there).
 TEST(Hardening, AWheelFarFromTheOriginRendersAsWellAsAtTheOrigin) {
   const testing::TempDir dir;
   auto wheel_at = [](const std::string& centre, double size) {
@@ -182,10 +189,15 @@ TEST(Hardening, AWheelFarFromTheOriginRendersAsWellAsAtTheOrigin) {
            "\nrim_width = " + scaled(0.08) + "\nhub_radius = " + scaled(0.16) +
            "\nspoke_width = " + scaled(0.06) + "\nspeed = 2.5\n";
   };
-  const double at_origin = sampled_against_exact(dir, "origin", wheel_at("[0, 0]", 1));
+  const Image exact = frame_three(dir, "exact", wheel_at("[0, 0]", 1), "--integrator exact");
+  const double at_origin =
+      frame_error(frame_three(dir, "origin", wheel_at("[0, 0]", 1), sobol_64), exact).rmse;
   EXPECT_LT(at_origin, 0.01);
-  EXPECT_LT(sampled_against_exact(dir, "far", wheel_at("[1e6, 0]", 1)), 1.5 * at_origin);
-  EXPECT_LT(sampled_against_exact(dir, "tiny", wheel_at("[1e6, 1e6]", 1e-6)), 1.5 * at_origin);
+  EXPECT_LT(frame_error(frame_three(dir, "far", wheel_at("[1e6, 0]", 1), sobol_64), exact).rmse,
+            1.5 * at_origin);
+  EXPECT_LT(
+      frame_error(frame_three(dir, "tiny", wheel_at("[1e6, 1e6]", 1e-6), sobol_64), exact).rmse,
+      1.5 * at_origin);
 }
 
 // Orthographic rays started at z = 1e4, so a fence beyond it was invisible, and a camera moving

@@ -140,6 +140,7 @@ TEST(Passes, MattesTimesColoursRebuildTheBeauty) {
   expect_mattes_rebuild_the_beauty({});
   expect_mattes_rebuild_the_beauty({.filter = "mitchell"});
   expect_mattes_rebuild_the_beauty({.integrator = "exact", .passes = {.cryptomatte = true}});
+  expect_mattes_rebuild_the_beauty({.integrator = "adaptive", .passes = {.cryptomatte = true}});
 }
 
 // The spokes' matte from 1024 Sobol' samples converges to the exact integrator's coverage.

@@ -50,10 +50,10 @@ const NamedTable<IntegratorEntry>& refiners() {
         .unsupported = supports_everything,
         .passes_unsupported =
             [](const IntegratorSetup& s) {
-              return passes_beyond(s, {.samples = true},
-                                   "it traces its rounds as packets of many pixels' samples "
-                                   "and keeps only their values; --integrator pattern writes "
-                                   "them");
+              return passes_beyond(s, {.cryptomatte = true, .samples = true},
+                                   "its rounds trace many pixels' samples together and keep "
+                                   "what each sample saw, not where or when it hit; "
+                                   "--integrator pattern writes them");
             },
         .make = [](const IntegratorSetup& s) {
           return std::make_unique<ProgressiveRefiner>(s.geometry, s.pattern, s.filter, s.settings,

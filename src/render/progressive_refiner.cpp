@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "filter/positive_lobe.h"
+#include "render/part.h"
 #include "render/pixel_passes.h"
 #include "render/refinement_criteria.h"
 #include "render/tile_loop.h"
@@ -24,6 +25,15 @@ struct ProgressivePixel {
   PositiveLobe lobe;  // only for filters with negative lobes
   SampleSummary summary;
   int count = 0;
+  PixelPassSums mattes;  // only for the Cryptomatte pass
+
+  // A fresh pixel that keeps its mattes' storage: the states are reused frame after frame.
+  void reset() {
+    PixelPassSums kept = std::move(mattes);
+    kept.clear();
+    *this = ProgressivePixel{};
+    mattes = std::move(kept);
+  }
 };
 
 namespace {
@@ -67,6 +77,7 @@ class ProgressiveFrame {
         support_(2.0 * config.filter.radius()),
         plain_mean_(config.filter.uniform()),
         negative_share_(config.filter.negative_share()),
+        mattes_(config.settings.passes.cryptomatte),
         pixels_(pixels) {
     pixels_.resize(static_cast<std::size_t>(width_) * height_);  // reset tile by tile
   }
@@ -76,7 +87,7 @@ class ProgressiveFrame {
   void initial_phase(FrameMeter& meter) {
     for_each_tile(grid(), meter, [&](const TileRect& tile, TileCounters& counters) {
       for (int y = tile.y0; y < tile.y1; ++y) {
-        for (int x = tile.x0; x < tile.x1; ++x) state(x, y) = ProgressivePixel{};
+        for (int x = tile.x0; x < tile.x1; ++x) state(x, y).reset();
       }
       round(tile, buffers(), counters, [&](int, int, std::size_t) { return initial_; });
     });
@@ -111,6 +122,7 @@ class ProgressiveFrame {
   double support_;
   bool plain_mean_;
   double negative_share_;
+  bool mattes_;
   std::vector<ProgressivePixel>& pixels_;
   std::vector<char> refine_;
   tbb::enumerable_thread_specific<TileBuffers> buffers_;
@@ -163,6 +175,7 @@ std::size_t ProgressiveFrame::round(const TileRect& tile, TileBuffers& b, TileCo
     s.weight += w;
     if (negative_share_ > 0) s.lobe.add(b.values[i].color, w);
     s.summary.add(b.values[i]);
+    if (mattes_ && b.values[i].object != 0) s.mattes.add(b.values[i].object, w);
   }
   counters.samples += b.film.size();
   return b.film.size();
@@ -256,6 +269,11 @@ void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, I
                                         : background;
         }
         if (!samples.empty()) samples[index(x, y)] = static_cast<float>(s.count);
+        if (mattes_) {
+          const bool positive_only =
+              negative_share_ > 0 && takes_positive_lobe(s.weight, s.lobe, negative_share_);
+          out.passes.mattes[index(x, y)] = s.mattes.mattes(s.weight, s.lobe.weight, positive_only);
+        }
         if (map) {
           const float depth = most_ > initial_
                                   ? static_cast<float>(s.count - c_.adaptive.initial_spp) /
@@ -299,7 +317,8 @@ RenderedFrame ProgressiveRefiner::render_frame(std::int64_t frame, FrameStats* s
   const auto pixels = pixel_buffers_.take();
   ProgressiveFrame work(config_, traced.tracer(), frame, *pixels);
   RenderedFrame out{.beauty = Image(s.width, s.height),
-                    .passes = frame_passes(s.passes, s.width, s.height, nullptr)};
+                    .passes = frame_passes(s.passes, s.width, s.height,
+                                           matte_names(config_.geometry.parts()))};
   Image map = config_.adaptive.record_map ? Image(s.width, s.height) : Image();
   work.initial_phase(meter);
   work.choose_refining_pixels();
