@@ -23,6 +23,7 @@ int run_cli(int argc, char** argv) {
   add_compare_command(app, action);
   add_analyze_command(app, action);
   add_bench_command(app, action);
+  add_export_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,5 +18,6 @@ void add_analyze_command(CLI::App& app, CommandAction& action);
 // `analyze propeller`, a subcommand of analyze (analyze_propeller.cpp).
 void add_analyze_propeller(CLI::App& analyze, CommandAction& action);
 void add_bench_command(CLI::App& app, CommandAction& action);
+void add_export_command(CLI::App& app, CommandAction& action);
 
 }  // namespace shutter

@@ -231,5 +231,48 @@ TEST(Blender, VectorBlurNodeBlursTheSpokesAlongTheirCircles) {
   EXPECT_LT(sky_around(control, beyond, sky), 0.5);
 }
 
+// Cycles renders `shutter export --to blender`'s script of a scene as shutter's exact
+// reference renders the scene, to within its own noise and floor (docs/cycles.md).
+double cycles_against_exact(const std::string& scene_name, const std::string& frame,
+                            const std::string& angle, const std::string& resolution, int spp) {
+  testing::TempDir dir;
+  const std::string scene = testing::source_path("scenes/" + scene_name + ".toml");
+  const auto exported = testing::run_shutter("export --to blender " + scene +
+                                             " --shutter-angle " + angle + " -o " + dir / "s.py");
+  EXPECT_EQ(exported.status, 0) << exported.output;
+  const auto cycles = testing::run_command(
+      "blender -b --factory-startup --python " + dir / "s.py" + " -- --output " +
+      dir / "cycles_%04d.exr" + " --frames " + frame + " --resolution " + resolution +
+      " --spp " + std::to_string(spp));
+  EXPECT_EQ(cycles.status, 0) << cycles.output;
+  const auto exact = testing::run_shutter("render " + scene + " -q --integrator exact --frames " +
+                                          frame + " --resolution " + resolution +
+                                          " --shutter-angle " + angle + " -o " +
+                                          dir / "exact_%04d.exr");
+  EXPECT_EQ(exact.status, 0) << exact.output;
+  const std::string number = std::string(4 - frame.size(), '0') + frame;
+  const ExrFile a = read_exr(dir / ("cycles_" + number + ".exr")),
+                b = read_exr(dir / ("exact_" + number + ".exr"));
+  std::vector<double> red_a, red_b;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      red_a.push_back(a.at("R", x, y));
+      red_b.push_back(b.at("R", x, y));
+    }
+  }
+  return rmse(red_a, red_b);
+}
+
+TEST(Blender, CyclesRendersTheExportedWheelAndFenceAsTheExactReference) {
+  if (!have_blender()) GTEST_SKIP() << "blender is not installed (scripts/deps.sh installs it)";
+  // The benchmark wheel turning 40° through a 360° shutter (orthographic, 1024 spp), and the
+  // picket fence sliding through a 180° one (pinhole, 512 spp).
+  const double wheel = cycles_against_exact("benchmark_wheel", "0", "360", "160x120", 1024);
+  const double fence = cycles_against_exact("picket_fence", "20", "180", "160x90", 512);
+  std::printf("Cycles against the exact reference: wheel %.2e, fence %.2e\n", wheel, fence);
+  EXPECT_LT(wheel, 4e-3);
+  EXPECT_LT(fence, 8e-3);
+}
+
 }  // namespace
 }  // namespace shutter
