@@ -47,7 +47,7 @@ std::size_t count_frames(const std::filesystem::path& dir) {
   return n;
 }
 
-// About 0.2 s a frame on two cores.
+// About 0.1 s a frame on two cores: long enough to be caught between frames.
 std::vector<std::string> render_arguments(const std::string& output,
                                           const std::string& frames = "20-31") {
   return {"render",
@@ -55,7 +55,7 @@ std::vector<std::string> render_arguments(const std::string& output,
           "--resolution",
           "96x54",
           "--spp",
-          "2048",
+          "512",
           "--shutter-angle",
           "360",
           "--frames",
