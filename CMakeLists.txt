@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SHUTTER_BUILD_TESTS "Build the unit tests" ON)
+option(SHUTTER_COMPOSITOR_TESTS
+       "Build the tests that read files back with OpenImageIO and run Blender" ON)
 option(SHUTTER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(SHUTTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(SHUTTER_WERROR "Treat compiler warnings as errors" OFF)

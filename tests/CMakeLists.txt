@@ -18,17 +18,21 @@ set_target_properties(shutter_tests PROPERTIES LINK_DEPENDS
 gtest_discover_tests(shutter_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
 
 # Files read back as compositors read them: OpenImageIO linked in (apart from shutter_tests,
-# each of whose processes it would cost 0.4 s at start), and Blender's compositor run headless.
-add_executable(shutter_compositor_tests compositor/compositor_test.cpp test_support.cpp)
-target_include_directories(shutter_compositor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shutter_compositor_tests PRIVATE shutter_lib PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-shutter_warnings(shutter_compositor_tests)
-target_compile_definitions(shutter_compositor_tests PRIVATE
-  SHUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SHUTTER_BINARY="$<TARGET_FILE:shutter>")
-add_dependencies(shutter_compositor_tests shutter)
-gtest_discover_tests(shutter_compositor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# each of whose processes it would cost 0.4 s at start), and Blender run headless. Left out of
+# the sanitizer build: Blender and OpenImageIO are not instrumented, and what shutter does for
+# these tests the sanitizers see in shutter_tests (Passes.*).
+if(SHUTTER_COMPOSITOR_TESTS)
+  add_executable(shutter_compositor_tests compositor/compositor_test.cpp test_support.cpp)
+  target_include_directories(shutter_compositor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(shutter_compositor_tests PRIVATE shutter_lib PkgConfig::OIIO
+                        nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  shutter_warnings(shutter_compositor_tests)
+  target_compile_definitions(shutter_compositor_tests PRIVATE
+    SHUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHUTTER_BINARY="$<TARGET_FILE:shutter>")
+  add_dependencies(shutter_compositor_tests shutter)
+  gtest_discover_tests(shutter_compositor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
 
 # A single-node Slurm cluster started by the test itself (tests/slurm/array_test.sh); skipped,
 # with the reason, where the scheduler cannot start. Serial: it runs its own daemons.

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/pass_set.h"
+#include "io/image_file.h"
 #include "filter/pixel_filter.h"
 #include "io/cryptomatte.h"
 #include "objects/fence.h"
@@ -307,6 +308,22 @@ TEST(Passes, CommandRefusesThemForAVideoOrAnUnknownName) {
                               dir / "w_%04d.exr",
                           "vectors");
   EXPECT_FALSE(std::filesystem::exists(dir / "w.mp4"));
+}
+
+// The command writes the beauty and every pass into one EXR whose beauty is the beauty-only
+// render's; what a compositor reads of it is tests/compositor/'s.
+TEST(Passes, CommandWritesThemBesideTheSameBeauty) {
+  testing::TempDir dir;
+  const std::string render = "render " + testing::source_path("scenes/wagon_wheel.toml") +
+                             " -q --frames 40 --resolution 48x27 --shutter-angle 180 -o ";
+  ASSERT_EQ(testing::run_shutter(render + dir / "p_%04d.exr" +
+                                 " --passes beauty,vectors,cryptomatte,samples,depth")
+                .status,
+            0);
+  ASSERT_EQ(testing::run_shutter(render + dir / "b_%04d.exr").status, 0);
+  EXPECT_TRUE(read_image(dir / "p_0040.exr") == read_image(dir / "b_0040.exr"));
+  EXPECT_GT(std::filesystem::file_size(dir / "p_0040.exr"),
+            4 * std::filesystem::file_size(dir / "b_0040.exr"));
 }
 
 }  // namespace

@@ -1,27 +1,26 @@
 #include "render/pixel_passes.h"
 
+#include <algorithm>
+
 namespace shutter {
 
 MatteRanks PixelPassSums::mattes(double weight, double positive_weight,
                                  bool positive_only) const {
-  // The largest shares by selection, a rank at a time: a pixel holds a few parts, and sorting
-  // them would allocate. Equal shares go by object id, so that the order never depends on
-  // which sample came first.
-  MatteRanks ranks{};
-  auto before = [](const PartShare& a, const PartShare& b) {
+  // Each share once, then the largest first. Equal shares go by object id, so that the order
+  // never depends on which sample came first.
+  thread_local std::vector<PartShare> shares;  // kept: no allocation per pixel
+  shares.clear();
+  for (const PartSums& p : parts_) {
+    shares.push_back(
+        {p.object, static_cast<float>(share_of(p, weight, positive_weight, positive_only))});
+  }
+  const auto before = [](const PartShare& a, const PartShare& b) {
     return a.coverage != b.coverage ? a.coverage > b.coverage : a.object < b.object;
   };
-  for (int rank = 0; rank < matte_ranks; ++rank) {
-    PartShare best{};
-    for (const PartSums& p : parts_) {
-      const PartShare candidate{
-          p.object, static_cast<float>(share_of(p, weight, positive_weight, positive_only))};
-      const bool taken = rank > 0 && !before(ranks[rank - 1], candidate);
-      if (!taken && (best.object == 0 || before(candidate, best))) best = candidate;
-    }
-    if (best.object == 0) break;
-    ranks[rank] = best;
-  }
+  const auto ranked = shares.begin() + std::min<std::ptrdiff_t>(shares.size(), matte_ranks);
+  std::partial_sort(shares.begin(), ranked, shares.end(), before);
+  MatteRanks ranks{};
+  std::copy(shares.begin(), ranked, ranks.begin());
   return ranks;
 }
 
