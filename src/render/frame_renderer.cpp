@@ -59,22 +59,20 @@ RenderedFrame FrameRenderer::render_frame(std::int64_t frame, FrameStats* stats)
   return out;
 }
 
-void FrameRenderer::add_to_passes(const TracedFrame& traced, const Part* part,
+void FrameRenderer::add_to_passes(const TracedFrame& traced, const Part& part,
                                   const RTCRayHit16& rays, int lane, double w,
                                   PixelPassSums& sums) const {
   const PassSet& passes = settings_.passes;
-  if (!passes.vectors && !passes.depth) {
-    sums.add(part->object_id, w);
-    return;
+  if (passes.vectors || passes.depth) {
+    const Vec3 hit = traced.tracer().hit_point(rays, lane);
+    const double seen_at = traced.tracer().seen_at(rays, lane);
+    if (passes.depth) sums.add_depth(static_cast<float>(camera_.view_depth(hit, seen_at)));
+    if (passes.vectors) {
+      sums.add(part.object_id, w, hit, seen_at);
+      return;
+    }
   }
-  const Vec3 hit = traced.tracer().hit_point(rays, lane);
-  const double seen_at = traced.tracer().seen_at(rays, lane);
-  if (passes.depth) sums.add_depth(static_cast<float>(camera_.view_depth(hit, seen_at)));
-  if (passes.vectors) {
-    sums.add(part->object_id, w, hit, seen_at);
-  } else {
-    sums.add(part->object_id, w);
-  }
+  sums.add(part.object_id, w);
 }
 
 void FrameRenderer::write_passes(const PixelPassSums& sums, double weight, double positive_weight,
@@ -85,7 +83,7 @@ void FrameRenderer::write_passes(const PixelPassSums& sums, double weight, doubl
     passes.vectors[index] = sums.vector(
         weight, positive_weight, positive_only,
         [&](std::uint32_t object, const Vec3& point, double time) {
-          return sample_motion(camera_, &geometry_.parts()[object - 1], point, time, interval);
+          return sample_motion(camera_, geometry_.parts()[object - 1], point, time, interval);
         });
   }
   if (!passes.mattes.empty()) {
@@ -174,7 +172,7 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
       sum[lane][2] += w * c.b;
       weight[lane] += w;
       if (negative_share > 0) lobes[lane].add(c, w);
-      if (per_sample && part) add_to_passes(traced, part, rays, lane, w, pass_sums[lane]);
+      if (per_sample && part) add_to_passes(traced, *part, rays, lane, w, pass_sums[lane]);
     }
   }
   Image& image = out.beauty;

@@ -42,7 +42,7 @@ class FrameRenderer final : public FrameIntegrator {
  private:
   // What lane `lane` of a traced packet, which hit `part`, adds at filter weight w to its
   // pixel's passes (the sky adds only weight, which the beauty's sums hold).
-  void add_to_passes(const TracedFrame& traced, const Part* part, const RTCRayHit16& rays,
+  void add_to_passes(const TracedFrame& traced, const Part& part, const RTCRayHit16& rays,
                      int lane, double w, PixelPassSums& sums) const;
   // A finished pixel's passes into the frame's, at `index`.
   void write_passes(const PixelPassSums& sums, double weight, double positive_weight,

@@ -53,7 +53,7 @@ void FrameScene::shade(const RTCRayHit16& rays, int lane, SampleValue& value) co
     value = {.color = background_};
     return;
   }
-  value.color = part->varies ? part->hits->color(rays, lane) : part->color;
+  value.color = color_of(part, rays, lane);
   value.object = part->object_id;
   value.signature = part->hits ? part->hits->signature(rays, lane) : 0;
   value.trace_hash = static_cast<std::uint32_t>(

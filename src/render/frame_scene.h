@@ -34,12 +34,8 @@ class FrameScene {
   // 24-byte struct is stored field by field and reloaded whole, a store-forwarding stall on
   // the adaptive integrators' hot path.
   void shade(const RTCRayHit16& rays, int lane, SampleValue& value) const;
-  // Only the colour of lane `lane`: all the pattern integrator needs, inline because it is
-  // asked once per sample.
-  Color color(const RTCRayHit16& rays, int lane) const {
-    return color_of(part_hit(rays, lane), rays, lane);
-  }
-  // The same for a lane whose part_hit() the caller has.
+  // Only the colour of lane `lane`, which hit `part` (part_hit()): all the pattern integrator
+  // needs for its beauty, inline because it is asked once per sample.
   Color color_of(const Part* part, const RTCRayHit16& rays, int lane) const {
     if (!part) return background_;
     return part->varies ? part->hits->color(rays, lane) : part->color;

@@ -2,13 +2,12 @@
 
 namespace shutter {
 
-MotionVector sample_motion(const Camera& camera, const Part* part, const Vec3& hit,
+MotionVector sample_motion(const Camera& camera, const Part& part, const Vec3& hit,
                            double seen_at, double frame_interval) {
-  if (!part) return {};
   const double times[3] = {seen_at, seen_at + frame_interval, seen_at - frame_interval};
   Point2 film[3];
   for (int i = 0; i < 3; ++i) {
-    const Vec3 p = part->motion ? part->motion->moved(hit, seen_at, times[i]) : hit;
+    const Vec3 p = part.motion ? part.motion->moved(hit, seen_at, times[i]) : hit;
     if (!camera.orthographic() && camera.depth(p, times[i]) <= 0) return {};
     film[i] = camera.project(p, times[i]);
   }

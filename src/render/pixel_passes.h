@@ -11,9 +11,9 @@
 namespace shutter {
 
 // One pixel's passes while its samples come in, weighted by the same filter weights as its
-// beauty, and what they come to once all are in (docs/passes.md). Sums are kept twice, over all
-// samples and over those of positive weight, so that a pixel whose beauty takes its filter's
-// positive lobe (filter/positive_lobe.h) takes it in its passes too.
+// beauty, and what they come to once all are in (docs/passes.md). Each part's weight is kept
+// twice, over all samples and over those of positive weight, so that a pixel whose beauty
+// takes its filter's positive lobe (filter/positive_lobe.h) takes it in its passes too.
 //
 // Vectors are not followed sample by sample: each part's samples are summed into their
 // weighted mean hit point and time, and the part's motion is followed from there once per
@@ -32,14 +32,14 @@ class PixelPassSums {
   // but weight) at world point `hit` at `time` (seconds).
   void add(std::uint32_t object, double w, const Vec3& hit, double time) {
     PartSums& p = part(object);
-    p.weight.add(w, w);
+    p.weight.add(w);
     if (w > 0) {
       p.centroid = p.centroid + hit * w;
       p.time += w * time;
     }
   }
   // The same without the hit point, when no vector is asked for.
-  void add(std::uint32_t object, double w) { part(object).weight.add(w, w); }
+  void add(std::uint32_t object, double w) { part(object).weight.add(w); }
   // A sample that saw a surface at `depth` along the view.
   void add_depth(float depth) { nearest_ = std::min(nearest_, depth); }
   float nearest() const { return nearest_; }
@@ -67,16 +67,17 @@ class PixelPassSums {
   MatteRanks mattes(double weight, double positive_weight, bool positive_only) const;
 
  private:
-  struct Sum {
+  // A part's weight over all its samples and over those of positive weight.
+  struct Weight {
     double all = 0, positive = 0;
-    void add(double value, double w) {
-      all += value;
-      if (w > 0) positive += value;
+    void add(double w) {
+      all += w;
+      if (w > 0) positive += w;
     }
   };
   struct PartSums {
     std::uint32_t object;
-    Sum weight;
+    Weight weight;
     Vec3 centroid{0, 0, 0};  // Σ w · hit over the samples of positive weight
     double time = 0;         // Σ w · time over them
   };
