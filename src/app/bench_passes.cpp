@@ -17,7 +17,7 @@ namespace shutter {
 
 namespace {
 
-constexpr int timed_frames = 24, timed_passes = 3;
+constexpr int timed_frames = 24, timed_passes = 5;
 
 struct PassChoice {
   const char* label;
@@ -61,7 +61,7 @@ void run_passes_bench(const BenchOptions& o) {
       {"all", {.vectors = true, .cryptomatte = true, .samples = true, .depth = true}}};
   std::ostringstream out;
   out << "# shutter bench --passes: 320x180, 180-degree box shutter, Sobol' shaped to motion; "
-         "render seconds a frame over frames 0-23 (the fastest of three passes, the pass sets' "
+         "render seconds a frame over frames 0-23 (the fastest of five passes, the pass sets' "
          "in turn), the EXR's encoding in memory (the fastest of five, frame 12), and the frame's "
          "bytes a pixel in memory\n\n"
          "| scene | spp | passes | render s/frame | against beauty | encode s | EXR bytes | "

@@ -59,7 +59,7 @@ RenderedFrame FrameRenderer::render_frame(std::int64_t frame, FrameStats* stats)
   return out;
 }
 
-void FrameRenderer::add_to_passes(const TracedFrame& traced, const Part& part,
+inline void FrameRenderer::add_to_passes(const TracedFrame& traced, const Part& part,
                                   const RTCRayHit16& rays, int lane, double w,
                                   PixelPassSums& sums) const {
   const PassSet& passes = settings_.passes;

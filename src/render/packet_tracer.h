@@ -91,11 +91,12 @@ class PacketTracer {
 
   // Where the ray of lane `lane` of an intersected packet hit (world space), and when
   // (seconds): what the motion-vector pass follows from.
+  // In float from the origin, as Embree found it: no finer than its hit distance anyway.
   Vec3 hit_point(const RTCRayHit16& rays, int lane) const {
-    const double t = rays.ray.tfar[lane];
-    return {origin_.x + rays.ray.org_x[lane] + t * rays.ray.dir_x[lane],
-            origin_.y + rays.ray.org_y[lane] + t * rays.ray.dir_y[lane],
-            origin_.z + rays.ray.org_z[lane] + t * rays.ray.dir_z[lane]};
+    const float t = rays.ray.tfar[lane];
+    return {origin_.x + (rays.ray.org_x[lane] + t * rays.ray.dir_x[lane]),
+            origin_.y + (rays.ray.org_y[lane] + t * rays.ray.dir_y[lane]),
+            origin_.z + (rays.ray.org_z[lane] + t * rays.ray.dir_z[lane])};
   }
   double seen_at(const RTCRayHit16& rays, int lane) const {
     return span_open_ + rays.ray.time[lane] * span_length_;

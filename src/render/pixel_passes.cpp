@@ -6,21 +6,23 @@ namespace shutter {
 
 MatteRanks PixelPassSums::mattes(double weight, double positive_weight,
                                  bool positive_only) const {
-  // Each share once, then the largest first. Equal shares go by object id, so that the order
-  // never depends on which sample came first.
-  thread_local std::vector<PartShare> shares;  // kept: no allocation per pixel
-  shares.clear();
-  for (const PartSums& p : parts_) {
-    shares.push_back(
-        {p.object, static_cast<float>(share_of(p, weight, positive_weight, positive_only))});
-  }
+  // Each share inserted once into the ranks, the largest first; a pixel sees few parts, so
+  // insertion beats sorting them all. Equal shares go by object id, so that the order never
+  // depends on which sample came first.
   const auto before = [](const PartShare& a, const PartShare& b) {
     return a.coverage != b.coverage ? a.coverage > b.coverage : a.object < b.object;
   };
-  const auto ranked = shares.begin() + std::min<std::ptrdiff_t>(shares.size(), matte_ranks);
-  std::partial_sort(shares.begin(), ranked, shares.end(), before);
   MatteRanks ranks{};
-  std::copy(shares.begin(), ranked, ranks.begin());
+  int filled = 0;
+  for (const PartSums& p : parts_) {
+    const PartShare share{
+        p.object, static_cast<float>(share_of(p, weight, positive_weight, positive_only))};
+    if (filled == matte_ranks && !before(share, ranks[matte_ranks - 1])) continue;
+    int at = std::min(filled, matte_ranks - 1);
+    for (; at > 0 && before(share, ranks[at - 1]); --at) ranks[at] = ranks[at - 1];
+    ranks[at] = share;
+    filled = std::min(filled + 1, matte_ranks);
+  }
   return ranks;
 }
 

@@ -32,11 +32,12 @@ class PixelPassSums {
   // but weight) at world point `hit` at `time` (seconds).
   void add(std::uint32_t object, double w, const Vec3& hit, double time) {
     PartSums& p = part(object);
-    p.weight.add(w);
-    if (w > 0) {
-      p.centroid = p.centroid + hit * w;
-      p.time += w * time;
-    }
+    // Without a branch: w's sign is as unpredictable as the filter's lobes.
+    const double positive = std::max(w, 0.0);
+    p.weight.all += w;
+    p.weight.positive += positive;
+    p.centroid = p.centroid + hit * positive;
+    p.time += positive * time;
   }
   // The same without the hit point, when no vector is asked for.
   void add(std::uint32_t object, double w) { part(object).weight.add(w); }
