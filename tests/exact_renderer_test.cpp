@@ -189,6 +189,39 @@ TEST(ExactRenderer, MeetsItsStatedTolerance) {
   }
 }
 
+// The spokes' area is integrated only over the windows of time in which a spoke can reach a
+// pixel; with the camera moving the pixel's angle moves too and the whole exposure is
+// integrated. A camera creeping at 1e-9 units a second therefore renders the same frame
+// without windows: if a window missed an instant a spoke touches the pixel, the two would
+// differ by more than their tolerances. The wagon wheel speeds up fast (its windows widen for
+// the angle's curvature), under a global shutter and a rolling one (each line's own windows).
+TEST(ExactRenderer, SpokeWindowsHoldEveryInstantASpokeReachesThePixel) {
+  for (const bool rolling : {false, true}) {
+    Scene scene = load_scene(testing::source_path("scenes/wagon_wheel.toml"));
+    // From rest to 200 turns a second over the 5 s animation: by frame 10 the angle's bend over
+    // one exposure is more than the windows' own margin.
+    scene.object<Wheel>(0).speed_end = 200;
+    if (rolling) scene.camera.readout = {.order = "top-to-bottom", .skew = 0.5};
+    Scene creeping = scene;
+    creeping.camera.velocity = {1e-9, 0, 0};
+    for (double angle : {360.0, 180.0}) {
+      SCOPED_TRACE(::testing::Message() << "rolling " << rolling << ", shutter " << angle);
+      BoxFilter box;
+      const Image windowed = ExactRenderer(scene, 48, 27, Shutter::from_angle(angle), box)
+                                 .render(10);
+      const Image whole = ExactRenderer(creeping, 48, 27, Shutter::from_angle(angle), box)
+                              .render(10);
+      double worst = 0;
+      for (int y = 0; y < 27; ++y) {
+        for (int x = 0; x < 48; ++x) {
+          worst = std::max(worst, double(std::abs(windowed.at(x, y).r - whole.at(x, y).r)));
+        }
+      }
+      EXPECT_LT(worst, 2e-5);
+    }
+  }
+}
+
 double rmse(const Image& a, const Image& b) {
   return frame_error(a, b).rmse;
 }

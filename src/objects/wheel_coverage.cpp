@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "objects/wheel.h"
 #include "render/exact_frame.h"
@@ -15,11 +16,10 @@ namespace {
 
 constexpr double two_pi = 2 * std::numbers::pi;
 
-// Spoke `index` of a wheel turned to `angle`, on the film.
-std::array<Point2, 4> spoke_on_film(const Wheel& w, double angle, int index, const Camera& film,
+// A spoke of the wheel on the film, its axis along (c, s) from the centre.
+std::array<Point2, 4> spoke_on_film(const Wheel& w, double c, double s, const Camera& film,
                                     double time) {
-  const double a = angle + two_pi * index / w.spokes;
-  const double c = std::cos(a), s = std::sin(a), half = 0.5 * w.spoke_width;
+  const double half = 0.5 * w.spoke_width;
   const double x0 = w.hub_radius, x1 = w.spoke_outer_x();
   auto at = [&](double x, double y) {
     return film.project({w.center_x + c * x - s * y, w.center_y + s * x + c * y, 0}, time);
@@ -27,8 +27,10 @@ std::array<Point2, 4> spoke_on_film(const Wheel& w, double angle, int index, con
   return {at(x0, -half), at(x1, -half), at(x1, half), at(x0, half)};
 }
 
+// Into [-pi, pi]. fmod only for angles of more than a turn and a half: most offsets are
+// within one, and one step either way then gives what fmod would, exactly.
 double wrap_angle(double a) {
-  a = std::fmod(a, two_pi);
+  if (std::abs(a) > 3 * std::numbers::pi) a = std::fmod(a, two_pi);
   if (a > std::numbers::pi) a -= two_pi;
   if (a < -std::numbers::pi) a += two_pi;
   return a;
@@ -59,7 +61,12 @@ std::optional<SpokePeriods> spoke_periods(const Wheel& w, const ExactFrame& f) {
 class WheelCoverage final : public ExactCoverage {
  public:
   WheelCoverage(const Wheel& wheel, const ExactFrame& frame)
-      : w_(wheel), f_(frame), periods_(spoke_periods(wheel, frame)) {}
+      : w_(wheel), f_(frame), periods_(spoke_periods(wheel, frame)) {
+    for (int i = 0; i < wheel.spokes; ++i) {
+      const double a = two_pi * i / wheel.spokes;
+      spoke_turns_.push_back({std::cos(a), std::sin(a)});
+    }
+  }
 
   void add(const FilmPixel& pixel, ExactValue& value) const override {
     add_hub_and_rim(pixel, value);
@@ -130,21 +137,73 @@ class WheelCoverage final : public ExactCoverage {
     auto spokes = [&](double t) {
       return spoke_area(pixel.box, w_.angle_at(t, f_.duration), r->pixel_angle, r->window, t);
     };
-    const double area = periods_ ? over_periods(spokes, pixel.delay, r->crossings)
-                                 : f_.over_shutter(spokes, pixel.delay, r->crossings, f_.tolerance);
+    double area = 0;
+    if (f_.shutter.instantaneous()) {
+      area = spokes(f_.open + pixel.delay);
+    } else {
+      // Outside the windows the area is exactly 0: the tolerance is the windows', each to the
+      // share its length is of theirs.
+      auto over = [&](double from, double to, double tolerance) {
+        double windows = 0, sum = 0;
+        for_each_spoke_window(*r, pixel.delay, from, to,
+                              [&](double a, double b) { windows += b - a; });
+        for_each_spoke_window(*r, pixel.delay, from, to, [&](double a, double b) {
+          sum += f_.over_part_of_shutter(spokes, pixel.delay, a, b, r->crossings,
+                                         tolerance * (b - a) / windows);
+        });
+        return sum;
+      };
+      area = periods_ ? over_periods(over) : over(0, 1, f_.tolerance);
+    }
     f_.add(value, "spokes", w_.spoke_color, area / pixel.area);
+  }
+
+  // Calls fn(a, b), in order, for each part [a, b] of [from, to] (fractions of the exposure)
+  // during which some spoke is within the reach's window of the pixel's angle: outside them
+  // no spoke touches the pixel and the area is 0, so the panels, a quarter of a crossing each,
+  // go only where a spoke passes. The angle is quadratic in time; it stays within
+  // |acceleration|·Δt²/8 of its chord across the interval, by which the window widens so that
+  // the chord's windows hold the true ones. A moving camera moves the pixel's angle too: no
+  // windows then.
+  template <class Fn>
+  void for_each_spoke_window(const SpokeReach& r, double delay, double from, double to,
+                             Fn&& fn) const {
+    if (to <= from) return;
+    const double t0 = f_.open + delay + from * f_.span(), t1 = f_.open + delay + to * f_.span();
+    const double acceleration = two_pi * (w_.speed_end - w_.speed_start) / f_.duration;
+    const double window = r.window + std::abs(acceleration) * (t1 - t0) * (t1 - t0) / 8;
+    const double spacing = two_pi / w_.spokes;
+    // The pixel's angle less the chord's: g(s) = g0 - turn·s over s in [0, 1]; spoke windows
+    // are where g is within `window` of a multiple of the spacing.
+    const double g0 = r.pixel_angle - w_.angle_at(t0, f_.duration);
+    const double turn = w_.angle_at(t1, f_.duration) - w_.angle_at(t0, f_.duration);
+    if (f_.camera_speed != 0 || 2 * window >= spacing || turn == 0) {
+      fn(from, to);
+      return;
+    }
+    const double g1 = g0 - turn;
+    const double first = std::ceil((std::min(g0, g1) - window) / spacing);
+    const double last = std::floor((std::max(g0, g1) + window) / spacing);
+    const double length = to - from;
+    // In the order s rises: g falls when the wheel turns forward, so multiples from the top.
+    for (double i = 0; i <= last - first; ++i) {
+      const double k = turn > 0 ? last - i : first + i;
+      const double s0 = std::clamp((g0 - (k * spacing + (turn > 0 ? window : -window))) / turn,
+                                   0.0, 1.0);
+      const double s1 = std::clamp((g0 - (k * spacing - (turn > 0 ? window : -window))) / turn,
+                                   0.0, 1.0);
+      if (s1 > s0) fn(from + s0 * length, i == last - first && s1 == 1.0 ? to : from + s1 * length);
+    }
   }
 
   // K whole periods and a remainder r: K + 1 copies of [0, r] and K of [r, period], each to
   // its share of the tolerance.
-  template <class Spokes>
-  double over_periods(const Spokes& spokes, double delay, double crossings) const {
+  template <class Over>
+  double over_periods(const Over& over) const {
     const double k = periods_->whole, period = periods_->length;
     const double r = std::max(0.0, 1 - k * period);
-    const double head =
-        f_.over_part_of_shutter(spokes, delay, 0, r, crossings, f_.tolerance / (2 * (k + 1)));
-    const double tail =
-        f_.over_part_of_shutter(spokes, delay, r, period, crossings, f_.tolerance / (2 * k));
+    const double head = over(0, r, f_.tolerance / (2 * (k + 1)));
+    const double tail = over(r, period, f_.tolerance / (2 * k));
     return (k + 1) * head + k * tail;
   }
 
@@ -162,8 +221,20 @@ class WheelCoverage final : public ExactCoverage {
         r->window >= std::numbers::pi
             ? w_.spokes
             : std::min<double>(w_.spokes, r->window * w_.spokes / std::numbers::pi + 1);
-    const double evaluations = periods_ ? 2 * f_.fewest_evaluations(r->crossings * periods_->length)
-                                        : f_.fewest_evaluations(r->crossings);
+    if (f_.shutter.instantaneous()) return in_window;
+    double evaluations = 0;
+    auto count = [&](double from, double to) {
+      for_each_spoke_window(*r, pixel.delay, from, to, [&](double a, double b) {
+        evaluations += f_.fewest_evaluations(r->crossings * (b - a));
+      });
+    };
+    if (periods_) {
+      const double rest = std::max(0.0, 1 - periods_->whole * periods_->length);
+      count(0, rest);
+      count(rest, periods_->length);
+    } else {
+      count(0, 1);
+    }
     return evaluations * in_window;
   }
 
@@ -172,11 +243,16 @@ class WheelCoverage final : public ExactCoverage {
   // neighbours while they are within the window.
   double spoke_area(const Box2& box, double angle, double pixel_angle, double window,
                     double t) const {
+    // One cosine and sine a turn; each spoke's axis is the first's turned by its table entry.
+    const double c = std::cos(angle), s = std::sin(angle);
+    auto spoke = [&](int i) {
+      const Point2 turn = spoke_turns_[static_cast<std::size_t>(i)];
+      return convex_polygon_box_area(
+          spoke_on_film(w_, c * turn.x - s * turn.y, s * turn.x + c * turn.y, f_.film, t), box);
+    };
     double area = 0;
     if (window >= std::numbers::pi) {
-      for (int i = 0; i < w_.spokes; ++i) {
-        area += convex_polygon_box_area(spoke_on_film(w_, angle, i, f_.film, t), box);
-      }
+      for (int i = 0; i < w_.spokes; ++i) area += spoke(i);
       return area;
     }
     const double spacing = two_pi / w_.spokes;
@@ -190,8 +266,7 @@ class WheelCoverage final : public ExactCoverage {
         const int i = nearest_spoke + sign * step;
         if (std::abs(wrap_angle(offset - i * spacing)) > window) continue;
         any = true;
-        const int spoke = ((i % w_.spokes) + w_.spokes) % w_.spokes;
-        area += convex_polygon_box_area(spoke_on_film(w_, angle, spoke, f_.film, t), box);
+        area += spoke(((i % w_.spokes) + w_.spokes) % w_.spokes);
       }
       if (!any && step > 0) break;
     }
@@ -201,6 +276,7 @@ class WheelCoverage final : public ExactCoverage {
   const Wheel& w_;
   const ExactFrame& f_;
   std::optional<SpokePeriods> periods_;
+  std::vector<Point2> spoke_turns_;  // cosine and sine of each spoke's angle from the first
 };
 
 }  // namespace

@@ -58,36 +58,49 @@ double convex_polygon_box_area(std::span<const Point2> polygon, const Box2& box)
   // At most 4 + n vertices after clipping a convex n-gon by four half-planes.
   constexpr std::size_t capacity = 32;
   if (polygon.size() < 3 || polygon.size() > capacity - 4) return 0;
-  std::array<Point2, capacity> a{}, b{};
+  Box2 bounds{polygon[0].x, polygon[0].y, polygon[0].x, polygon[0].y};
+  for (const Point2& p : polygon) {
+    bounds = {std::min(bounds.x0, p.x), std::min(bounds.y0, p.y), std::max(bounds.x1, p.x),
+              std::max(bounds.y1, p.y)};
+  }
+  if (bounds.x0 >= box.x1 || bounds.x1 <= box.x0 || bounds.y0 >= box.y1 || bounds.y1 <= box.y0) {
+    return 0;
+  }
+  std::array<Point2, capacity> first, second;  // written before read: no need to zero them
+  std::copy(polygon.begin(), polygon.end(), first.begin());
+  Point2* in = first.data();
+  Point2* out = second.data();
   std::size_t n = polygon.size();
-  std::copy(polygon.begin(), polygon.end(), a.begin());
-  // Each edge: keep points with sign * (coordinate - bound) >= 0.
+  // Each edge of the box that cuts the polygon's bounds: keep points with
+  // sign * (coordinate - bound) >= 0, into the other buffer. Edges that miss the bounds keep
+  // every point and are skipped.
   auto clip = [&](bool along_x, double bound, double sign) {
     std::size_t m = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Point2& p = a[i];
-      const Point2& q = a[(i + 1) % n];
+      const Point2& p = in[i];
+      const Point2& q = in[i + 1 == n ? 0 : i + 1];
       const double dp = sign * ((along_x ? p.x : p.y) - bound);
       const double dq = sign * ((along_x ? q.x : q.y) - bound);
-      if (dp >= 0) b[m++] = p;
+      if (dp >= 0) out[m++] = p;
       if ((dp >= 0) != (dq >= 0)) {
         const double s = dp / (dp - dq);
-        b[m++] = {p.x + s * (q.x - p.x), p.y + s * (q.y - p.y)};
+        out[m++] = {p.x + s * (q.x - p.x), p.y + s * (q.y - p.y)};
       }
     }
-    std::copy(b.begin(), b.begin() + m, a.begin());
+    std::swap(in, out);
     n = m;
   };
-  clip(true, box.x0, 1);
-  if (n) clip(true, box.x1, -1);
-  if (n) clip(false, box.y0, 1);
-  if (n) clip(false, box.y1, -1);
+  if (bounds.x0 < box.x0) clip(true, box.x0, 1);
+  if (n && bounds.x1 > box.x1) clip(true, box.x1, -1);
+  if (n && bounds.y0 < box.y0) clip(false, box.y0, 1);
+  if (n && bounds.y1 > box.y1) clip(false, box.y1, -1);
   // From the box's corner: the clipped polygon lies in the box, so the products stay as small
   // as the box, and the thin strips of a rolling-shutter pixel keep their digits.
   double twice = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point2 p{a[i].x - box.x0, a[i].y - box.y0};
-    const Point2 q{a[(i + 1) % n].x - box.x0, a[(i + 1) % n].y - box.y0};
+    const Point2 p{in[i].x - box.x0, in[i].y - box.y0};
+    const Point2& next = in[i + 1 == n ? 0 : i + 1];
+    const Point2 q{next.x - box.x0, next.y - box.y0};
     twice += p.x * q.y - q.x * p.y;
   }
   return 0.5 * std::abs(twice);
