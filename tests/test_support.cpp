@@ -1,14 +1,10 @@
 #include "test_support.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <atomic>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 #include "objects/wheel.h"
 #include "render/frame_renderer.h"
@@ -34,17 +30,7 @@ CommandResult run_shutter(const std::string& arguments, const std::string& setup
 }
 
 CommandResult run_command(const std::string& shell_command) {
-  const std::string command = shell_command + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot run " + command);
-  CommandResult result;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return run_child_process(shell_command);
 }
 
 Scene wheel_scene(double speed, int width, int height) {

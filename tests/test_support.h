@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "app/child_process.h"
 #include "core/image.h"
 #include "filter/shutter.h"
 #include "scene/scene.h"
@@ -32,10 +33,7 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
+using CommandResult = ChildProcess;
 
 // Runs the shutter binary with `arguments` (shell-quoted by the caller), after the shell
 // commands in `setup` (resource limits, signal dispositions) when given.

@@ -150,8 +150,10 @@ const std::vector<BenchMode>& bench_modes() {
   static const std::vector<BenchMode> modes{
       {"--efficiency", "Instead: the renderer against a bare Embree packet loop, phases and memory",
        &BenchOptions::efficiency, run_efficiency_bench},
-      {"--against-pbrt", "Instead: time to pbrt-v3's errors on scenes/benchmark_wheel.toml",
-       &BenchOptions::against_pbrt, run_pbrt_comparison},
+      {"--against-cycles", "Instead: Blender's Cycles and shutter's time to its errors, in one "
+                           "run, on the benchmark wheel and the picket fence (-o NAME.md, and "
+                           "NAME.csv beside it)",
+       &BenchOptions::against_cycles, run_cycles_comparison},
       {"--rolling", "Instead: rolling shutters' time per frame against the global one, and "
                     "their errors",
        &BenchOptions::rolling, run_rolling_bench},

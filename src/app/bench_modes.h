@@ -9,7 +9,7 @@ struct BenchOptions {
   std::string output = "bench.csv";
   bool full = false;
   bool efficiency = false;
-  bool against_pbrt = false;
+  bool against_cycles = false;
   bool rolling = false;
   bool passes = false;
   std::string scenes_dir = "scenes";
@@ -23,9 +23,10 @@ struct BenchOptions {
 // on the same rays, at 1 and 2 threads; time per phase; peak memory at 10 and 100 frames.
 void run_efficiency_bench(const BenchOptions& options);
 
-// `shutter bench --against-pbrt`: the time shutter needs to reach pbrt-v3's errors on the
-// benchmark wheel, and the ratio to pbrt's times.
-void run_pbrt_comparison(const BenchOptions& options);
+// `shutter bench --against-cycles`: Blender's Cycles at 16-1024 spp and shutter's fastest way
+// to each of its errors, on the benchmark wheel and the picket fence, in one run; a markdown
+// table and a CSV beside it (skipped, with the reason, where Blender is missing).
+void run_cycles_comparison(const BenchOptions& options);
 
 // `shutter bench --rolling`: time per frame under rolling shutters against the global one at
 // equal samples, and each readout's RMSE against its own exact reference.

@@ -8,6 +8,7 @@ const char* blender_scene_builder() {
   return R"py(
 import math
 import sys
+import time
 
 import bpy
 from mathutils import Matrix, Vector
@@ -198,7 +199,10 @@ def render(argv):
     for frame in range(int(first), int(last or first) + 1):
         scene.frame_set(frame)
         scene.render.filepath = options["--output"] % frame
+        # Timed as a caller of Cycles sees it: sync, BVH, render and the file written.
+        start = time.perf_counter()
         bpy.ops.render.render(write_still=True)
+        print("render call: frame %d, %.6f s" % (frame, time.perf_counter() - start))
 
 
 build()
