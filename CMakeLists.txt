@@ -44,6 +44,8 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavuti
 # Debian's OpenImageIO CMake package names /usr/include/opencv4 without depending on OpenCV;
 # its pkg-config file is clean.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# EXRs are written with OpenEXR itself (io/exr_encoding.h says why).
+find_package(OpenEXR 3 CONFIG REQUIRED)
 # Cryptomatte's ids are MurmurHash3_32 hashes of part names.
 pkg_check_modules(MURMURHASH REQUIRED IMPORTED_TARGET libmurmurhash)
 

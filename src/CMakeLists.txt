@@ -31,7 +31,7 @@ shutter_module(filter DEPENDS shutter_core)
 shutter_module(scene DEPENDS shutter_core shutter_toml)
 shutter_module(render DEPENDS shutter_sampling shutter_filter shutter_scene embree TBB::tbb)
 shutter_module(objects DEPENDS shutter_render)
-shutter_module(io DEPENDS shutter_core PkgConfig::LIBAV PkgConfig::MURMURHASH
+shutter_module(io DEPENDS shutter_core PkgConfig::LIBAV PkgConfig::MURMURHASH OpenEXR::OpenEXR
                nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 shutter_module(anim DEPENDS shutter_render shutter_io)
 shutter_module(analysis DEPENDS shutter_objects)

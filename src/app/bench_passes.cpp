@@ -9,7 +9,7 @@
 #include "app/bench_modes.h"
 #include "app/bench_support.h"
 #include "io/compositing_layers.h"
-#include "io/image_codec.h"
+#include "io/exr_encoding.h"
 #include "io/whole_file.h"
 #include "objects/scene_loader.h"
 
@@ -26,16 +26,11 @@ struct PassChoice {
 
 // The fastest of five encodings of the frame's EXR, in seconds, and its size in bytes.
 std::pair<double, std::size_t> encoding(const RenderedFrame& frame) {
-  const ImageCodec& codec = image_codec();
   double best = std::numeric_limits<double>::infinity();
   std::size_t bytes = 0;
   for (int i = 0; i < 5; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    const std::string encoded =
-        frame.passes.empty()
-            ? codec.encode("frame.exr", frame.beauty.width(), frame.beauty.height(),
-                           frame.beauty.data())
-            : codec.encode_layers("frame.exr", compositing_layers(frame));
+    const std::string encoded = encode_exr(compositing_layers(frame));
     best = std::min(best,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     bytes = encoded.size();

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "core/rendered_frame.h"
-#include "io/image_codec.h"
+#include "io/exr_encoding.h"
 
 namespace shutter {
 

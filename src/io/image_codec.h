@@ -16,27 +16,17 @@ struct DecodedPixels {
   std::vector<std::uint8_t> bytes;
 };
 
-// Named float channels, interleaved, and header attributes: a multi-layer EXR's contents.
-struct LayeredPixels {
-  int width = 0, height = 0;
-  std::vector<std::string> channels;  // "R", "forward.u", "CryptoObject00.r"...
-  std::vector<float> values;          // width · height · channels.size(), interleaved
-  std::vector<std::pair<std::string, std::string>> attributes;
-};
-
 // What shutter asks of OpenImageIO, as a table of functions in a plug-in of its own
 // (oiio_plugin/, libshutter_oiio.so). Debian's OpenImageIO brings some 130 shared libraries
 // (GDAL, OpenCV, OpenVDB...) whose loading cost every process 0.4 s; behind the plug-in only
-// the processes that read or write an image or draw a label pay it, when they first do. Every
+// the processes that read an image, write a PNG or draw a label pay it, when they first do. Every
 // function throws InputError naming the file.
 struct ImageCodec {
   int version;  // image_codec_version: the plug-in and the program are from one build
-  // Whether the format `path` names stores floats (EXR: linear) rather than 8-bit sRGB.
-  bool (*stores_floats)(const std::string& path);
-  // The file's bytes for interleaved RGB pixels: floats or bytes, as stores_floats() says.
-  std::string (*encode)(const std::string& path, int width, int height, const void* rgb);
-  // The bytes of an EXR holding the layered pixels (a float format only).
-  std::string (*encode_layers)(const std::string& path, const LayeredPixels& pixels);
+  // The file's bytes for interleaved 8-bit sRGB pixels, in the format `path` names (PNG; EXRs
+  // are written without the plug-in, io/exr_encoding.h).
+  std::string (*encode)(const std::string& path, int width, int height,
+                        const std::uint8_t* rgb);
   std::pair<int, int> (*read_size)(const std::string& path);
   // Refuses, before allocating, a file that declares a side over `max_side`.
   DecodedPixels (*decode)(const std::string& path, int max_side);
@@ -45,7 +35,7 @@ struct ImageCodec {
                     int size, const float color[3], const std::string& font);
 };
 
-inline constexpr int image_codec_version = 2;
+inline constexpr int image_codec_version = 3;
 // The symbol the plug-in exports: a function returning its table.
 inline constexpr const char* image_codec_symbol = "shutter_image_codec";
 

@@ -1,22 +1,34 @@
 #include "io/image_file.h"
 
+#include "core/error.h"
+#include "core/file_extension.h"
 #include "core/srgb.h"
 #include "io/compositing_layers.h"
+#include "io/exr_encoding.h"
 #include "io/image_codec.h"
 #include "io/whole_file.h"
 
 namespace shutter {
 
 void write_image(const std::string& path, const Image& image) {
-  const ImageCodec& codec = image_codec();
-  const bool floats = codec.stores_floats(path);
-  const Rgb8Image encoded = floats ? Rgb8Image() : to_srgb8(image);
-  const void* rgb = floats ? static_cast<const void*>(image.data()) : encoded.pixels.data();
-  write_whole_file(path, codec.encode(path, image.width(), image.height(), rgb));
+  if (lowercase_extension(path) == ".exr") {
+    LayeredPixels rgb{.width = image.width(), .height = image.height(), .channels = {"R", "G", "B"}};
+    static_assert(sizeof(Color) == 3 * sizeof(float));
+    const auto* first = reinterpret_cast<const float*>(image.data());
+    rgb.values.assign(first, first + 3 * static_cast<std::size_t>(image.width()) * image.height());
+    write_whole_file(path, encode_exr(rgb));
+    return;
+  }
+  const Rgb8Image encoded = to_srgb8(image);
+  write_whole_file(path,
+                   image_codec().encode(path, image.width(), image.height(), encoded.pixels.data()));
 }
 
 void write_layered_image(const std::string& path, const RenderedFrame& frame) {
-  write_whole_file(path, image_codec().encode_layers(path, compositing_layers(frame)));
+  if (lowercase_extension(path) != ".exr") {
+    throw InputError("cannot write " + path + ": passes need an EXR file (.exr)");
+  }
+  write_whole_file(path, encode_exr(compositing_layers(frame)));
 }
 
 std::pair<int, int> read_image_size(const std::string& path) {

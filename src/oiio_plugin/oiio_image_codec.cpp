@@ -15,52 +15,25 @@ namespace shutter {
 
 namespace {
 
-bool stores_floats(const std::string& path) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw InputError("cannot write " + path + ": " + OIIO::geterror());
-  return std::string(out->format_name()) == "openexr";
-}
-
-// Encodes the pixels in memory as `spec` says, to be written by the program: OpenImageIO's
-// PNG writer reports success on a short write, which on a full disk would leave a truncated
-// frame under its name.
-std::string encode_spec(const std::string& path, OIIO::ImageSpec spec, const void* pixels) {
+// Encodes the pixels in memory, to be written by the program: OpenImageIO's PNG writer reports
+// success on a short write, which on a full disk would leave a truncated frame under its name.
+std::string encode(const std::string& path, int width, int height, const std::uint8_t* rgb) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw InputError("cannot write " + path + ": " + OIIO::geterror());
   OIIO::Filesystem::IOVecOutput encoded;
   if (!out->supports("ioproxy") || !out->set_ioproxy(&encoded)) {
     throw InputError("cannot write " + path + ": its format cannot be encoded in memory");
   }
-  const bool linear = std::string(out->format_name()) == "openexr";
-  spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
-  if (linear) spec.attribute("compression", "zip");
-  // No wall-clock time in the file: OpenImageIO stamps EXRs with the time of writing unless
-  // DateTime is set, and an empty one is left out. Identical renders give identical files.
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  // No wall-clock time in the file: an empty DateTime is left out. Identical renders give
+  // identical files.
   spec.attribute("DateTime", "");
-  bool ok = out->open(path, spec) && out->write_image(spec.format, pixels);
+  bool ok = out->open(path, spec) && out->write_image(spec.format, rgb);
   ok = out->close() && ok;
   if (!ok) throw InputError("cannot write " + path + ": " + out->geterror());
   const auto& bytes = encoded.buffer();
   return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
-}
-
-std::string encode(const std::string& path, int width, int height, const void* rgb) {
-  const OIIO::TypeDesc type =
-      stores_floats(path) ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
-  return encode_spec(path, OIIO::ImageSpec(width, height, 3, type), rgb);
-}
-
-std::string encode_layers(const std::string& path, const LayeredPixels& pixels) {
-  if (!stores_floats(path)) {
-    throw InputError("cannot write " + path + ": passes need an EXR file (.exr)");
-  }
-  OIIO::ImageSpec spec(pixels.width, pixels.height, static_cast<int>(pixels.channels.size()),
-                       OIIO::TypeDesc::FLOAT);
-  spec.channelnames = pixels.channels;
-  spec.alpha_channel = -1;  // the default spec took a fourth channel for alpha
-  spec.z_channel = -1;
-  for (const auto& [name, value] : pixels.attributes) spec.attribute(name, value);
-  return encode_spec(path, spec, pixels.values.data());
 }
 
 std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path) {
@@ -115,9 +88,7 @@ void draw_text(float* rgb, int width, int height, int x, int y, const std::strin
 }
 
 constexpr ImageCodec codec{.version = image_codec_version,
-                           .stores_floats = stores_floats,
                            .encode = encode,
-                           .encode_layers = encode_layers,
                            .read_size = read_size,
                            .decode = decode,
                            .draw_text = draw_text};
