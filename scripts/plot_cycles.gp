@@ -6,9 +6,9 @@ set datafile separator ","
 set logscale xy
 set grid
 set key top right noenhanced font ",9"
-set termoption noenhanced
 if (term eq "svg") { set terminal svg size 1400,1000 dynamic font "DejaVu Sans,11"; ext = ".svg" } \
 else { set terminal pngcairo size 1400,1000 font "DejaVu Sans,11"; ext = ".png" }
+set termoption noenhanced
 set output out.ext
 scenes = "benchmark_wheel picket_fence"
 # Cycles' four settings in blues and greens, shutter's methods in reds and black.

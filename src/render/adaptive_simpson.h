@@ -41,8 +41,14 @@ double integrate_adaptive(const F& f, double a, double b, double tolerance, int 
     const double x1 = i + 1 == panels ? b : a + (i + 1) * width;
     const double xm = 0.5 * (x0 + x1);
     const double fm = f(xm), f1 = f(x1);
-    const double whole = (x1 - x0) / 6 * (f0 + 4 * fm + f1);
-    total += detail::simpson_refine(f, x0, x1, f0, fm, f1, whole, tolerance / panels, 24);
+    if (f0 == fm && fm == f1) {
+      // Three equal nodes, with no feature between them unseen: f is constant here (a pixel
+      // no spoke reaches, or one wholly inside a spoke), and refining would only confirm it.
+      total += (x1 - x0) * f0;
+    } else {
+      const double whole = (x1 - x0) / 6 * (f0 + 4 * fm + f1);
+      total += detail::simpson_refine(f, x0, x1, f0, fm, f1, whole, tolerance / panels, 24);
+    }
     x0 = x1;
     f0 = f1;
   }

@@ -15,6 +15,25 @@ double half_chord_integral(double x, double r) {
   return 0.5 * (x * r * std::sqrt(std::max(0.0, 1 - c * c)) + r * r * std::asin(c));
 }
 
+// Whether the convex polygon (either winding) holds all four corners of the box, and so all
+// of it: the usual case of a pixel inside a wide spoke, which then needs no clipping.
+bool contains_box(std::span<const Point2> polygon, const Box2& box) {
+  const Point2 corners[4] = {
+      {box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}};
+  bool left = true, right = true;  // every corner on that side of every edge
+  for (std::size_t i = 0; i < polygon.size() && (left || right); ++i) {
+    const Point2& p = polygon[i];
+    const Point2& q = polygon[i + 1 == polygon.size() ? 0 : i + 1];
+    for (const Point2& c : corners) {
+      const double cross = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
+      left = left && cross >= 0;
+      right = right && cross <= 0;
+    }
+  }
+  // Both only if every product is 0: a polygon of no area, which holds nothing.
+  return left != right;
+}
+
 }  // namespace
 
 double disk_box_area(double cx, double cy, double r, const Box2& box) {
@@ -42,13 +61,13 @@ double disk_box_area(double cx, double cy, double r, const Box2& box) {
     const double a = cuts[i], b = cuts[i + 1];
     if (b <= a) continue;
     const double m = 0.5 * (a + b), h = std::sqrt(std::max(0.0, r * r - m * m));
-    const bool top_is_circle = h < y1, bottom_is_circle = -h > y0;
+    const bool top_is_circle = h<y1, bottom_is_circle = -h> y0;
     const double top = top_is_circle ? h : y1, bottom = bottom_is_circle ? -h : y0;
     if (top <= bottom) continue;
-    const double upper = top_is_circle ? half_chord_integral(b, r) - half_chord_integral(a, r)
-                                       : y1 * (b - a);
-    const double lower = bottom_is_circle ? -(half_chord_integral(b, r) - half_chord_integral(a, r))
-                                          : y0 * (b - a);
+    const double upper =
+        top_is_circle ? half_chord_integral(b, r) - half_chord_integral(a, r) : y1 * (b - a);
+    const double lower =
+        bottom_is_circle ? -(half_chord_integral(b, r) - half_chord_integral(a, r)) : y0 * (b - a);
     area += upper - lower;
   }
   return area;
@@ -66,6 +85,7 @@ double convex_polygon_box_area(std::span<const Point2> polygon, const Box2& box)
   if (bounds.x0 >= box.x1 || bounds.x1 <= box.x0 || bounds.y0 >= box.y1 || bounds.y1 <= box.y0) {
     return 0;
   }
+  if (contains_box(polygon, box)) return box.area();
   std::array<Point2, capacity> first, second;  // written before read: no need to zero them
   std::copy(polygon.begin(), polygon.end(), first.begin());
   Point2* in = first.data();
