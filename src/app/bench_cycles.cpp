@@ -5,13 +5,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
+#include <string_view>
 
 #include "analysis/image_metrics.h"
 #include "app/bench_modes.h"
@@ -76,13 +77,14 @@ Measured measure(const std::string& command, const fs::path& dir, const std::str
   return m;
 }
 
-// The script prints "render call: frame N, S s" after each frame.
+// The script prints "render call: frame N, S s" after each frame. (Not std::regex: GCC 12
+// warns falsely inside it under the sanitizer build's optimisation.)
 double cycles_render_seconds(const std::string& output) {
-  static const std::regex line(R"(render call: frame \d+, ([0-9.]+) s)");
+  static constexpr std::string_view mark = "render call: frame ";
   double sum = 0;
-  for (auto it = std::sregex_iterator(output.begin(), output.end(), line);
-       it != std::sregex_iterator(); ++it) {
-    sum += std::stod((*it)[1]);
+  for (auto at = output.find(mark); at != std::string::npos; at = output.find(mark, at + 1)) {
+    const auto comma = output.find(", ", at);
+    if (comma != std::string::npos) sum += std::strtod(output.c_str() + comma + 2, nullptr);
   }
   return sum;
 }
