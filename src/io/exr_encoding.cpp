@@ -6,9 +6,11 @@
 #include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <thread>
 
 namespace shutter {
 
@@ -37,6 +39,14 @@ class MemoryStream final : public Imf::OStream {
 }  // namespace
 
 std::string encode_exr(const LayeredPixels& pixels) {
+  // Chunks compress on OpenEXR's threads, as OpenImageIO had it do: a frame's many pass
+  // channels then encode beside the next frame's render instead of behind it. Each chunk is
+  // compressed on its own, so the file is the same whatever the count.
+  static const bool threads_set = [] {
+    Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    return true;
+  }();
+  (void)threads_set;
   Imf::Header header(pixels.width, pixels.height);
   header.compression() = Imf::ZIP_COMPRESSION;
   for (const auto& [name, value] : pixels.attributes) {
