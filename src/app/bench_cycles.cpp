@@ -108,14 +108,20 @@ std::string thread_option(int threads) {
   return threads > 0 ? " --threads " + std::to_string(threads) : "";
 }
 
+void report(const SceneSetup& s, const Measured& m, const BenchOptions& o) {
+  if (o.quiet) return;
+  std::fprintf(stderr, "%s %s %s %s: rmse %.5f, render %.3f s, whole %.3f s\n", s.name,
+               m.renderer.c_str(), m.method.c_str(), m.setting.c_str(), m.rmse, m.render_seconds,
+               m.whole_seconds);
+}
+
 // Cycles at 16 to 1024 spp, Sobol' and PMJ, with and without its adaptive sampling (at
 // Blender's default noise threshold).
-std::vector<Measured> cycles_runs(const SceneSetup& s, const Scene& scene,
-                                  const BenchScene& reference, const fs::path& dir,
-                                  const BenchOptions& o) {
+std::vector<Measured> cycles_runs(const SceneSetup& s, const BenchScene& reference,
+                                  const fs::path& dir, const BenchOptions& o) {
   const fs::path script = dir / (std::string(s.name) + ".py");
   write_whole_file(script.string(),
-                   blender_scene_script(scene, Shutter::from_angle(shutter_angle)));
+                   blender_scene_script(reference.scene, Shutter::from_angle(shutter_angle)));
   std::vector<Measured> runs;
   for (const char* sampler : {"sobol", "pmj"}) {
     for (const double threshold : {0.0, 0.01}) {
@@ -131,11 +137,7 @@ std::vector<Measured> cycles_runs(const SceneSetup& s, const Scene& scene,
         m.renderer = "cycles";
         m.method = std::string(sampler) + (threshold > 0 ? "-adaptive" : "");
         m.setting = std::to_string(spp) + " spp";
-        if (!o.quiet) {
-          std::fprintf(stderr, "%s cycles %s %s: rmse %.5f, render %.3f s, whole %.3f s\n", s.name,
-                       m.method.c_str(), m.setting.c_str(), m.rmse, m.render_seconds,
-                       m.whole_seconds);
-        }
+        report(s, m, o);
         runs.push_back(m);
       }
     }
@@ -177,21 +179,13 @@ std::vector<Measured> shutter_runs(const SceneSetup& s, const BenchScene& refere
       m.renderer = "shutter";
       m.method = method.name;
       m.setting = std::string(method.budget + 2) + " " + std::to_string(n);
-      if (!o.quiet) {
-        std::fprintf(stderr, "%s shutter %s %s: rmse %.5f, render %.3f s, whole %.3f s\n", s.name,
-                     m.method.c_str(), m.setting.c_str(), m.rmse, m.render_seconds,
-                     m.whole_seconds);
-      }
+      report(s, m, o);
       runs.push_back(m);
       if (m.rmse <= target_rmse) break;
     }
   }
   return runs;
 }
-
-}  // namespace
-
-namespace {
 
 // The cheapest budget of `method` whose error is at most `rmse` (the runs are in budget
 // order), or none.
@@ -312,7 +306,7 @@ void run_cycles_comparison(const BenchOptions& o) {
     for (int f = 0; f < frame_count; ++f) frames.push_back(f);
     const BenchScene reference = load_bench_scene(o.scenes_dir, s.name, frames, settings, o.cache);
     SceneRuns runs{.scene = s.name, .cycles = {}, .shutter = {}};
-    runs.cycles = cycles_runs(s, reference.scene, reference, dir, o);
+    runs.cycles = cycles_runs(s, reference, dir, o);
     double target = std::numeric_limits<double>::infinity();
     for (const Measured& c : runs.cycles) target = std::min(target, c.rmse);
     runs.shutter = shutter_runs(s, reference, target, dir, o);

@@ -61,7 +61,8 @@ double disk_box_area(double cx, double cy, double r, const Box2& box) {
     const double a = cuts[i], b = cuts[i + 1];
     if (b <= a) continue;
     const double m = 0.5 * (a + b), h = std::sqrt(std::max(0.0, r * r - m * m));
-    const bool top_is_circle = h<y1, bottom_is_circle = -h> y0;
+    const bool top_is_circle = h < y1;
+    const bool bottom_is_circle = -h > y0;
     const double top = top_is_circle ? h : y1, bottom = bottom_is_circle ? -h : y0;
     if (top <= bottom) continue;
     const double upper =
@@ -86,7 +87,7 @@ double convex_polygon_box_area(std::span<const Point2> polygon, const Box2& box)
     return 0;
   }
   if (contains_box(polygon, box)) return box.area();
-  std::array<Point2, capacity> first, second;  // written before read: no need to zero them
+  std::array<Point2, capacity> first, second;
   std::copy(polygon.begin(), polygon.end(), first.begin());
   Point2* in = first.data();
   Point2* out = second.data();
