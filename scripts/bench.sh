@@ -1,22 +1,29 @@
 #!/usr/bin/env bash
 # Runs `shutter bench` and draws its charts into docs/bench/ (PNG and SVG).
-# Usage: scripts/bench.sh [--full | --against-cycles]   (the default matrix takes minutes;
-# --full is the one the charts of docs/performance.md come from; --against-cycles runs Blender's
-# Cycles beside shutter, about half an hour, for docs/cycles.md)
+# Usage: scripts/bench.sh [--full | --against-cycles | --alternatives]   (the default matrix
+# takes minutes; --full is the one the charts of docs/performance.md come from;
+# --against-cycles runs Blender's Cycles beside shutter, about half an hour, for docs/cycles.md;
+# --alternatives, vector blur and TAA against supersampling, a few minutes, for
+# docs/alternatives.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
 scripts/build.sh >/dev/null
 mkdir -p docs/bench
-if [ "${1:-}" = --against-cycles ]; then
-  build/release/src/shutter bench "$@" -o docs/bench/against_cycles.md
+# The modes that write a markdown table, a CSV beside it and one chart: name, plot script.
+table_mode() {
+  local name=$1 plot=$2
+  shift 2
+  build/release/src/shutter bench "$@" -o "docs/bench/$name.md"
   for term in png svg; do
-    gnuplot -e "csv='docs/bench/against_cycles.csv'; out='docs/bench/against_cycles'; term='$term'" \
-      scripts/plot_cycles.gp
+    gnuplot -e "csv='docs/bench/$name.csv'; out='docs/bench/$name'; term='$term'" "$plot"
   done
-  echo "bench: docs/bench/against_cycles.{md,csv} and its chart docs/bench/against_cycles.{png,svg}"
-  exit
-fi
+  echo "bench: docs/bench/$name.{md,csv} and its chart docs/bench/$name.{png,svg}"
+}
+case "${1:-}" in
+  --against-cycles) table_mode against_cycles scripts/plot_cycles.gp "$@"; exit ;;
+  --alternatives) table_mode alternatives scripts/plot_alternatives.gp "$@"; exit ;;
+esac
 name=bench${1:+-full}
 build/release/src/shutter bench "$@" -o "docs/bench/$name.csv"
 for term in png svg; do

@@ -8,6 +8,10 @@
 #                                 over two frame intervals with the same samples
 #   wagon_wheel_speed.png         apparent against true speed, measured on those renders
 #   wagon_wheel_contrast.png      how visible the spokes stay, against the shutters' transfer
+#   alternatives_demo.mp4         the wagon wheel as people render it instead of supersampling:
+#                                 instantaneous 1 spp; vector blur of a 4-spp instant along its
+#                                 motion vectors over a 360° shutter; TAA at 1 spp a frame;
+#                                 shutter's default, 360° box with 16 space-time samples
 #   picket_fence_demo.mp4         the picket fence, the same four ways
 #   propeller_demo.mp4            a propeller filmed by a phone's rolling shutter: a global
 #                                 shutter; the rolling one, instantaneous (bent, broken
@@ -16,7 +20,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
 step=0
-steps=20
+steps=23
 say() {  # what the next step does
   step=$((step + 1))
   printf '[%2d/%d %3ds] %s\n' "$step" "$steps" "$((SECONDS - start))" "$*" >&2
@@ -69,6 +73,19 @@ say "encoding videos/wagon_wheel_demo.mp4 (four panels, with the analyser's read
 "$shutter" montage "$work/instantaneous.mkv" "$work/regular.mkv" "$work/sobol.mkv" \
   "$work/tent.mkv" --columns 2 --readout "$scene" --crf 24 "${labels[@]}" "${small[@]}" \
   -o videos/wagon_wheel_demo.mp4
+
+say "rendering $scene: vector blur of a 4-spp instant over a 360° shutter"
+"$shutter" render "$scene" "${common[@]}" --integrator vector-blur --spp 4 --shutter-angle 360 \
+  -o "$work/vector_blur.mkv"
+say "rendering $scene: TAA, 1 spp a frame"
+"$shutter" render "$scene" "${common[@]}" --integrator taa --spp 1 -o "$work/taa.mkv"
+say "encoding videos/alternatives_demo.mp4 (what people use instead, four panels)"
+"$shutter" montage "$work/instantaneous.mkv" "$work/vector_blur.mkv" "$work/taa.mkv" \
+  "$work/sobol.mkv" --columns 2 --readout "$scene" --crf 24 "${small[@]}" \
+  --label "instantaneous shutter, 1 spp" \
+  --label "vector blur of a 4-spp instant, 360 deg" \
+  --label "TAA, 1 jittered spp a frame" \
+  --label "360 deg box shutter, 16 Sobol' (x,y,t)" -o videos/alternatives_demo.mp4
 
 say "measuring the apparent speed and contrast, and charting them"
 for method in instantaneous regular sobol tent; do

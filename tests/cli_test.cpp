@@ -51,7 +51,8 @@ TEST(Cli, HelpAndVersionSucceedAndHelpShowsEveryDefault) {
   EXPECT_EQ(help.status, 0);
   for (const char* shown : {"--spp INT:INT in [1 - 1048576]=16", "--seed UINT=0",
                             "--crf INT:INT in [0 - 51]=18", "--threads INT:INT in [0 - 1024]=0",
-                            "--integrator TEXT:{pattern,adaptive,exact}=pattern",
+                            "--integrator TEXT:{pattern,adaptive,exact,vector-blur,taa}=pattern",
+                            "--taa-blend FLOAT:FLOAT in [0.01 - 1]=0.1",
                             // The pattern the commands use, not the library's default.
                             "larcher-pillichshammer,sobol}=sobol"}) {
     EXPECT_NE(help.output.find(shown), std::string::npos) << shown << "\n" << help.output;

@@ -150,16 +150,23 @@ const std::vector<BenchMode>& bench_modes() {
   static const std::vector<BenchMode> modes{
       {"--efficiency", "Instead: the renderer against a bare Embree packet loop, phases and memory",
        &BenchOptions::efficiency, run_efficiency_bench},
-      {"--against-cycles", "Instead: Blender's Cycles and shutter's time to its errors, in one "
-                           "run, on the benchmark wheel and the picket fence (-o NAME.md, and "
-                           "NAME.csv beside it)",
+      {"--against-cycles",
+       "Instead: Blender's Cycles and shutter's time to its errors, in one "
+       "run, on the benchmark wheel and the picket fence (-o NAME.md, and "
+       "NAME.csv beside it)",
        &BenchOptions::against_cycles, run_cycles_comparison},
-      {"--rolling", "Instead: rolling shutters' time per frame against the global one, and "
-                    "their errors",
+      {"--rolling",
+       "Instead: rolling shutters' time per frame against the global one, and "
+       "their errors",
        &BenchOptions::rolling, run_rolling_bench},
-      {"--passes", "Instead: the compositing passes' render and encoding time against the beauty "
-                   "alone, and their memory",
-       &BenchOptions::passes, run_passes_bench}};
+      {"--passes",
+       "Instead: the compositing passes' render and encoding time against the beauty "
+       "alone, and their memory",
+       &BenchOptions::passes, run_passes_bench},
+      {"--alternatives",
+       "Instead: vector blur and TAA against supersampling at equal time, per "
+       "scene and speed (-o NAME.md, and NAME.csv beside it)",
+       &BenchOptions::alternatives, run_alternatives_bench}};
   return modes;
 }
 
@@ -185,7 +192,8 @@ void add_bench_command(CLI::App& app, CommandAction& action) {
   cmd->add_flag("--full", o->full,
                 "The larger matrix docs/performance.md's charts come from (320x180, every pattern, "
                 "1-256 spp)");
-  for (const BenchMode& mode : bench_modes()) cmd->add_flag(mode.name, o.get()->*mode.flag, mode.help);
+  for (const BenchMode& mode : bench_modes())
+    cmd->add_flag(mode.name, o.get()->*mode.flag, mode.help);
   cmd->add_option("--scenes", o->scenes_dir, "Folder of the scenes")->capture_default_str();
   cmd->add_option("--cache", o->cache, "Folder for cached stochastic references")
       ->capture_default_str();

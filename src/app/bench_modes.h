@@ -12,6 +12,7 @@ struct BenchOptions {
   bool against_cycles = false;
   bool rolling = false;
   bool passes = false;
+  bool alternatives = false;
   std::string scenes_dir = "scenes";
   std::string cache = "bench-cache";
   int threads = 0;
@@ -35,5 +36,9 @@ void run_rolling_bench(const BenchOptions& options);
 // `shutter bench --passes`: render and encoding time of the compositing passes against the
 // beauty alone, and their memory.
 void run_passes_bench(const BenchOptions& options);
+
+// `shutter bench --alternatives`: vector blur and TAA against supersampling at equal time, per
+// scene and speed, against the exact reference (-o NAME.md, and NAME.csv beside it).
+void run_alternatives_bench(const BenchOptions& options);
 
 }  // namespace shutter

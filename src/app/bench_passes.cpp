@@ -17,7 +17,7 @@ namespace shutter {
 
 namespace {
 
-constexpr int timed_frames = 24, timed_passes = 5;
+constexpr int passes_timed_frames = 24, passes_timed_passes = 5;
 
 struct PassChoice {
   const char* label;
@@ -31,8 +31,8 @@ std::pair<double, std::size_t> encoding(const RenderedFrame& frame) {
   for (int i = 0; i < 5; ++i) {
     const auto start = std::chrono::steady_clock::now();
     const std::string encoded = encode_exr(compositing_layers(frame));
-    best = std::min(best,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    best = std::min(
+        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     bytes = encoded.size();
   }
   return {best, bytes};
@@ -42,7 +42,8 @@ std::size_t bytes_per_pixel(const RenderedFrame& frame) {
   const FramePasses& p = frame.passes;
   const std::size_t pixels = static_cast<std::size_t>(frame.beauty.width()) * frame.beauty.height();
   return (pixels * sizeof(Color) + p.vectors.size() * sizeof(MotionVector) +
-          p.mattes.size() * sizeof(MatteRanks) + (p.samples.size() + p.depth.size()) * sizeof(float)) /
+          p.mattes.size() * sizeof(MatteRanks) +
+          (p.samples.size() + p.depth.size()) * sizeof(float)) /
          pixels;
 }
 
@@ -79,7 +80,7 @@ void run_passes_bench(const BenchOptions& o) {
         timed.push_back(integrators.back().integrator.get());
       }
       const std::vector<double> seconds =
-          interleaved_seconds_per_frame(timed, timed_frames, timed_passes);
+          interleaved_seconds_per_frame(timed, passes_timed_frames, passes_timed_passes);
       for (std::size_t i = 0; i < std::size(choices); ++i) {
         const RenderedFrame frame = timed[i]->render_frame(12);
         const auto [encode_seconds, bytes] = encoding(frame);

@@ -16,7 +16,7 @@ namespace shutter {
 
 namespace {
 
-constexpr int timed_frames = 24, timed_passes = 3;
+constexpr int readout_timed_frames = 24, readout_timed_passes = 3;
 
 // One readout of a scene, ready to render: its reference frames and its Embree geometry.
 struct ReadoutRun {
@@ -36,7 +36,7 @@ BenchMethod sobol(int spp) {
   return method;
 }
 
-// Seconds a frame of each readout over frames 0 to timed_frames − 1: over a second of the
+// Seconds a frame of each readout over frames 0 to readout_timed_frames − 1: over a second of the
 // animation, not just the two frames the errors are measured on, since a rolling shutter
 // changes the picture, and what a frame costs depends on what it shows.
 std::vector<double> seconds_per_frame(const BenchMethod& method,
@@ -47,7 +47,7 @@ std::vector<double> seconds_per_frame(const BenchMethod& method,
     integrators.push_back(make_bench_integrator(method, run->bench, run->geometry));
     timed.push_back(integrators.back().integrator.get());
   }
-  return interleaved_seconds_per_frame(timed, timed_frames, timed_passes);
+  return interleaved_seconds_per_frame(timed, readout_timed_frames, readout_timed_passes);
 }
 
 }  // namespace

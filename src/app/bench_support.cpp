@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -105,7 +106,9 @@ BenchResult run_bench_method(const BenchMethod& method, const BenchScene& scene,
   SequenceError error;
   BenchResult r;
   const auto warmup_start = std::chrono::steady_clock::now();
-  integrator->render(scene.frames.front());
+  // The frame before the first where there is one: an integrator whose frames follow from
+  // the one before (taa) then renders every timed frame as it would in a run.
+  integrator->render(std::max<std::int64_t>(0, scene.frames.front() - 1));
   r.warmup_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - warmup_start).count();
   // Timed twice, keeping the faster pass: on a shared machine noise only ever adds time.

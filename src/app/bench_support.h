@@ -64,7 +64,7 @@ struct BenchResult {
 };
 
 // Renders the scene's frames with the method (no output written) and measures it. One
-// untimed frame comes first: it builds what a method makes once per run (precomputed point
+// untimed frame comes first (the one before the first, or the first): it builds what a method makes once per run (precomputed point
 // pools, the adaptive refiner's buffers), which an animation spreads over all its frames, so
 // that the timed frames are what each frame of a long render costs. The frames are timed
 // twice and the faster pass kept.

@@ -52,6 +52,7 @@ struct RenderOptions {
   std::string integrator = "pattern";
   std::string passes = "beauty";
   double tolerance = 1e-5;
+  double taa_blend = 0.1;
   std::string filter = "box";
   std::optional<double> filter_radius;
   std::uint64_t seed = 0;
@@ -154,8 +155,8 @@ RenderSettings render_settings(const RenderOptions& o, const Scene& scene) {
   settings.seed = o.seed;
   settings.shutter = render_shutter(o, scene);
   settings.passes = parse_passes(o.passes);
-  if (settings.passes.any() && !(FramePattern::parse(o.output) &&
-                                  lowercase_extension(o.output) == ".exr")) {
+  if (settings.passes.any() &&
+      !(FramePattern::parse(o.output) && lowercase_extension(o.output) == ".exr")) {
     throw InputError("--passes " + o.passes + ": passes are written beside the beauty in " +
                      "multi-layer EXRs: give -o name_%04d.exr (" + o.output +
                      " cannot hold them; `shutter encode` makes a video of the EXRs' beauty)");
@@ -282,7 +283,8 @@ void run_render(const RenderOptions& o) {
                               .filter = *filter,
                               .settings = settings,
                               .adaptive = o.adaptive.settings(),
-                              .tolerance = o.tolerance};
+                              .tolerance = o.tolerance,
+                              .taa_blend = o.taa_blend};
   const auto renderer = make_integrator(o.integrator, setup);
   renderer->check_frames(frames);
   auto sink = std::make_unique<BackgroundSink>(make_sink(o.output, {.width = settings.width,
@@ -354,6 +356,10 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--tolerance", o->tolerance,
                   "exact: absolute error allowed per pixel and moving part")
       ->check(number_in(1e-12, 1e-1))
+      ->capture_default_str();
+  cmd->add_option("--taa-blend", o->taa_blend,
+                  "taa: the weight of each new frame in the history (docs/alternatives.md)")
+      ->check(number_in(0.01, 1.0))
       ->capture_default_str();
   cmd->add_option("--filter", o->filter, "Spatial filter. " + filters().help())
       ->check(CLI::IsMember(filters().names()))

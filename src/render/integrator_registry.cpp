@@ -5,6 +5,8 @@
 #include "render/exact_renderer.h"
 #include "render/part.h"
 #include "render/progressive_refiner.h"
+#include "render/taa_integrator.h"
+#include "render/vector_blur_integrator.h"
 
 namespace shutter {
 
@@ -20,6 +22,11 @@ std::string passes_beyond(const IntegratorSetup& s, const PassSet& available,
   const std::string missing = missing_passes(s.settings.passes, available);
   return missing.empty() ? "" : "it does not write --passes " + missing + ": " + why;
 }
+
+// Why the image-space integrators write only the vectors and depth they work from.
+const std::string image_space_passes =
+    "its passes are those of the sharp instant it starts from, and its mattes and sample counts "
+    "would describe that instant, not the image it writes";
 
 }  // namespace
 
@@ -55,10 +62,11 @@ const NamedTable<IntegratorEntry>& refiners() {
                                    "what each sample saw, not where or when it hit; "
                                    "--integrator pattern writes them");
             },
-        .make = [](const IntegratorSetup& s) {
-          return std::make_unique<ProgressiveRefiner>(s.geometry, s.pattern, s.filter, s.settings,
-                                                      s.adaptive);
-        }}});
+        .make =
+            [](const IntegratorSetup& s) {
+              return std::make_unique<ProgressiveRefiner>(s.geometry, s.pattern, s.filter,
+                                                          s.settings, s.adaptive);
+            }}});
   return table;
 }
 
@@ -110,6 +118,34 @@ const NamedTable<IntegratorEntry>& integrators() {
               return std::make_unique<ExactRenderer>(
                   s.geometry.scene(), s.settings.width, s.settings.height, s.settings.shutter,
                   s.filter, s.tolerance, s.settings.passes, matte_names(s.geometry.parts()));
+            }},
+       {.name = "vector-blur",
+        .help = "a sharp frame at mid-shutter blurred along its straight-line motion vectors",
+        .unsupported =
+            [](const IntegratorSetup& s) {
+              return VectorBlurIntegrator::unsupported(s.geometry.scene(), s.settings.shutter);
+            },
+        .passes_unsupported =
+            [](const IntegratorSetup& s) {
+              return passes_beyond(s, {.vectors = true, .depth = true}, image_space_passes);
+            },
+        .make =
+            [](const IntegratorSetup& s) {
+              return std::make_unique<VectorBlurIntegrator>(s.geometry, s.pattern, s.filter,
+                                                            s.settings);
+            }},
+       {.name = "taa",
+        .help = "temporal anti-aliasing: jittered instants blended into a reprojected history",
+        .uses_pattern = false,
+        .unsupported =
+            [](const IntegratorSetup& s) { return TaaIntegrator::unsupported(s.geometry.scene()); },
+        .passes_unsupported =
+            [](const IntegratorSetup& s) {
+              return passes_beyond(s, {.vectors = true, .depth = true}, image_space_passes);
+            },
+        .make =
+            [](const IntegratorSetup& s) {
+              return std::make_unique<TaaIntegrator>(s.geometry, s.settings, s.taa_blend);
             }}});
   return table;
 }

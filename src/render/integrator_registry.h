@@ -22,6 +22,7 @@ struct IntegratorSetup {
   RenderSettings settings;  // resolution, samples per pixel, seed, shutter
   AdaptiveSettings adaptive;
   double tolerance = 1e-5;  // the exact integrator's, per pixel and moving part
+  double taa_blend = 0.1;   // the taa integrator's weight of each new frame in its history
 };
 
 // An integrator (or a refiner of the adaptive one): its name and help line for the CLI, why it
