@@ -258,6 +258,42 @@ TEST(CornerRefiner, MissesThinPicketsAsTheGeometryPredictsAndJitterOrAMinimumLev
 // The wheel turning fast under an open shutter: the blurred spokes refine, the background
 // does not, and at the same number of samples the error against exact is lower than uniform
 // n-rooks sampling's.
+// The corner refiner under motion blur (docs/adaptive.md, In space-time): each lattice point
+// averages instants stratified over the shutter, more of them where its square's instants
+// disagree. With one instant a point it converges to a biased value, deeper levels bringing
+// no gain (the squares stop where five instants agree by chance); as the budget grows in
+// both, a level deeper and twice the instants a point, the error keeps falling, by a quarter
+// or more a step, with no floor in sight at level 4 and 32 instants. (At one level alone the
+// error flattens where the squares' spatial rule, not time, limits it.)
+TEST(CornerRefiner, UnderMotionBlurItsErrorFallsWithTheBudgetAndNotWithLevelsAlone) {
+  const Scene scene = testing::wheel_scene(2.0, 96, 54);
+  const Image exact = exact_frame(scene, 360, 1);
+  auto error = [&](int max_level, int max_instants) {
+    EmbreeDevice device;
+    SceneGeometry geometry(device, scene);
+    const CornerRefiner refiner(
+        geometry, {.width = 96, .height = 54, .seed = 3, .shutter = Shutter::from_angle(360)},
+        {.max_level = max_level, .max_instants = max_instants});
+    return frame_error(refiner.render(1), exact).rmse;
+  };
+  const double one_instant = error(2, 1);
+  EXPECT_GT(error(4, 1), 0.8 * one_instant) << "one instant: deeper levels do not help";
+  double previous = one_instant;
+  for (const auto& [level, instants] : {std::pair{1, 4}, {2, 8}, {3, 16}, {4, 32}}) {
+    const double e = error(level, instants);
+    EXPECT_LT(e, 0.75 * previous) << "level " << level << ", " << instants << " instants";
+    previous = e;
+  }
+}
+
+// Under an instantaneous shutter an instant is an instant: every point takes one, and the
+// frame is the lecture's refiner's, bit for bit, whatever --max-instants says.
+TEST(CornerRefiner, AStillFrameIsTheSameWhateverTheInstants) {
+  const Scene scene = testing::wheel_scene(2.0, 64, 36);
+  EXPECT_EQ(render_corners(scene, {.max_instants = 1}).image,
+            render_corners(scene, {.max_instants = 64}).image);
+}
+
 TEST(ProgressiveRefiner, FollowsTheBlurredSpokesAndBeatsNRooksAtEqualSamples) {
   const Scene scene = testing::wheel_scene(2.0, 160, 90);
   EmbreeDevice device;
@@ -372,8 +408,10 @@ TEST(AdaptiveCommand, WritesRefinementMapsAndCountsAndRefusesWhatItCannotDo) {
   }
   std::ifstream stats(dir / "stats.json");
   const std::string text((std::istreambuf_iterator<char>(stats)), {});
-  // Possible: every lattice position at level 3 of every 16x16 tile (tiles 16 or 4 rows high).
-  const std::uint64_t possible = 4 * (2 * lattice_positions(16, 16, 3) + lattice_positions(16, 4, 3));
+  // Possible: every lattice position at level 3 of every 16x16 tile (tiles 16 or 4 rows high),
+  // each at up to the default 16 instants under the open shutter.
+  const std::uint64_t possible =
+      16 * 4 * (2 * lattice_positions(16, 16, 3) + lattice_positions(16, 4, 3));
   EXPECT_NE(text.find("\"possible_samples\": " + std::to_string(possible)), std::string::npos)
       << text.substr(0, 2000);
   r = testing::run_shutter(common + "--filter tent -o " + (dir / "g_%04d.exr"));

@@ -27,6 +27,7 @@ AdaptiveSettings AdaptiveOptions::settings() const {
   s.max_level = max_level;
   s.min_level = min_level;
   s.jitter_initial = jitter_initial;
+  s.max_instants = max_instants;
   s.initial_spp = initial_spp;
   s.max_spp = max_spp;
   s.record_map = !refinement_map.empty();
@@ -57,6 +58,11 @@ void add_adaptive_options(CLI::App& cmd, AdaptiveOptions& o) {
       ->capture_default_str();
   cmd.add_flag("--jitter-initial", o.jitter_initial,
                "corners: jitter the initial samples off the lattice");
+  cmd.add_option("--max-instants", o.max_instants,
+                 "corners: instants each lattice point averages over the shutter, at most, a "
+                 "power of two (1: one instant a point)")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16, 32, 64}))
+      ->capture_default_str();
   cmd.add_option("--initial-spp", o.initial_spp, "progressive: points per pixel to start with")
       ->check(whole_number(1, 5))
       ->capture_default_str();

@@ -16,6 +16,7 @@ struct AdaptiveOptions {
   int max_level = 3;
   int min_level = 0;
   bool jitter_initial = false;
+  int max_instants = 16;
   int initial_spp = 4;
   int max_spp = 64;
   std::string refinement_map;

@@ -17,6 +17,10 @@ struct AdaptiveSettings {
   int max_level = 3;
   int min_level = 0;
   bool jitter_initial = false;
+  // corners: instants each lattice point integrates the shutter over, at most; it starts with
+  // two (one under an instantaneous shutter) and doubles while what its square saw disagrees.
+  // 1 is the lecture's refiner: one instant a point.
+  int max_instants = 16;
   // progressive: points per pixel in the initial phase, and at most.
   int initial_spp = 4;
   int max_spp = 64;

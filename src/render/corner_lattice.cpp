@@ -1,6 +1,9 @@
 #include "render/corner_lattice.h"
 
+#include <cmath>
+
 #include "core/hash.h"
+#include "sampling/radical_inverse.h"
 
 namespace shutter {
 
@@ -44,6 +47,11 @@ FilmSample CornerLattice::at(long X, long Y) const {
     y += (unit_interval(mix64(h)) - 0.5) * reach;
   }
   return {.x = x / units_per_pixel_, .y = y / units_per_pixel_, .u = u};
+}
+
+double CornerLattice::instant(double first, std::uint32_t k) {
+  const double t = first + radical_inverse(2, k);
+  return t < 1 ? t : t - 1;
 }
 
 double CornerLattice::stratified_time(std::uint64_t i, std::uint64_t j, std::uint64_t key) {

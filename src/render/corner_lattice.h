@@ -19,6 +19,12 @@ class CornerLattice {
 
   FilmSample at(long X, long Y) const;
 
+  // The time of instant k of a point whose first instant is at `first`: the base-2 radical
+  // inverse of k, turned by `first` (a Cranley-Patterson rotation), so that any point's first
+  // 2^j instants fall one in each of 2^j equal strata of the shutter, and instant 0 is the
+  // first.
+  static double instant(double first, std::uint32_t k);
+
   // Times for the points born at one level: the Owen-scrambled base-4 radical inverse of the
   // Morton index of (i, j). Every aligned 2^k x 2^k block of such points covers 4^k equal
   // strata of the shutter, so neighbours on the film look at well-separated times, and the

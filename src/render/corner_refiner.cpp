@@ -2,6 +2,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <utility>
@@ -32,10 +33,12 @@ struct Square {
 // same decisions. Samples go to the tracer a phase (or level) at a time, so they form packets.
 class CornerTile {
  public:
-  CornerTile(const CornerLattice& lattice, const AdaptiveSettings& adaptive,
+  CornerTile(const CornerLattice& lattice, const AdaptiveSettings& adaptive, int max_instants,
              const PacketTracer& tracer, LatticeCache& cache, const TileRect& tile)
       : lattice_(lattice),
         adaptive_(adaptive),
+        max_instants_(max_instants),
+        initial_instants_(std::min(2, max_instants)),
         tracer_(tracer),
         cache_(cache),
         tile_(tile),
@@ -60,6 +63,7 @@ class CornerTile {
       }
     }
     trace_pending();
+    refine_in_time(active_);
   }
 
   // Refinement phase: the four children of every disagreeing square, a level at a time.
@@ -75,6 +79,7 @@ class CornerTile {
         }
       }
       trace_pending();
+      refine_in_time(next);
       std::swap(active_, next);
     }
   }
@@ -96,11 +101,12 @@ class CornerTile {
   }
 
   std::uint64_t traced() const { return traced_; }
-  // What refining every square to max_level would trace: all corners and centres.
+  // What refining every square to max_level, every point to max_instants, would trace.
   std::uint64_t possible() const {
     const std::uint64_t side = std::uint64_t{1} << adaptive_.max_level;
     const auto w = static_cast<std::uint64_t>(width()), h = static_cast<std::uint64_t>(height());
-    return (w * side + 1) * (h * side + 1) + w * h * side * side;
+    return ((w * side + 1) * (h * side + 1) + w * h * side * side) *
+           static_cast<std::uint64_t>(max_instants_);
   }
 
  private:
@@ -109,33 +115,101 @@ class CornerTile {
 
   void request(int x, int y) {
     if (!cache_.claim(x, y)) return;
-    pending_.push_back(lattice_.at(origin_x_ + x, origin_y_ + y));
-    pending_at_.emplace_back(x, y);
+    cache_.at(x, y) = {};
+    request_instants(x, y, initial_instants_);
+  }
+  void request_instants(int x, int y, int n) {
+    LatticePoint& p = cache_.at(x, y);
+    const FilmSample where = lattice_.at(origin_x_ + x, origin_y_ + y);
+    for (int k = p.queued; k < p.queued + n; ++k) {
+      pending_.push_back(
+          {where.x, where.y, CornerLattice::instant(where.u, static_cast<std::uint32_t>(k))});
+      pending_at_.emplace_back(x, y);
+    }
+    p.queued = static_cast<std::uint16_t>(p.queued + n);
   }
   void request_square(const Square& s) {
-    request(s.x, s.y);
-    request(s.x + s.size, s.y);
-    request(s.x, s.y + s.size);
-    request(s.x + s.size, s.y + s.size);
-    request(s.x + s.size / 2, s.y + s.size / 2);
+    for (const auto& [x, y] : points_of(s)) request(x, y);
   }
   void trace_pending() {
     values_.resize(pending_.size());
     tracer_.trace_all(pending_, values_);
     for (std::size_t i = 0; i < pending_.size(); ++i) {
-      cache_.at(pending_at_[i].first, pending_at_[i].second) = values_[i];
+      cache_.add(cache_.at(pending_at_[i].first, pending_at_[i].second), values_[i]);
     }
     traced_ += pending_.size();
     pending_.clear();
     pending_at_.clear();
   }
 
-  std::array<SampleValue, 5> corners_and_centre(const Square& s) const {
-    return {cache_.at(s.x, s.y), cache_.at(s.x + s.size, s.y), cache_.at(s.x, s.y + s.size),
-            cache_.at(s.x + s.size, s.y + s.size), cache_.at(s.x + s.size / 2, s.y + s.size / 2)};
+  // The refinement in time: while the instants a square's five points saw disagree, each of
+  // them takes as many instants again, up to max_instants. A point's value is then the mean of
+  // instants stratified over the whole shutter, which the spatial decisions compare. The
+  // square's five points are judged together, so that a point whose few instants all missed
+  // a thin trail that its neighbours met refines with them.
+  void refine_in_time(const std::vector<Square>& squares) {
+    if (max_instants_ <= initial_instants_) return;
+    for (;;) {
+      for (const Square& s : squares) {
+        if (!instants_disagree(s)) continue;
+        for (const auto& [x, y] : points_of(s)) {
+          const LatticePoint& p = cache_.at(x, y);
+          // Once a round: a point shared by several squares doubles once.
+          if (p.queued == p.traced && p.queued < max_instants_) request_instants(x, y, p.queued);
+        }
+      }
+      if (pending_.empty()) return;
+      trace_pending();
+    }
   }
+
+  static std::array<std::pair<int, int>, 5> points_of(const Square& s) {
+    return {{{s.x, s.y},
+             {s.x + s.size, s.y},
+             {s.x, s.y + s.size},
+             {s.x + s.size, s.y + s.size},
+             {s.x + s.size / 2, s.y + s.size / 2}}};
+  }
+  std::array<const LatticePoint*, 5> corners_and_centre(const Square& s) const {
+    std::array<const LatticePoint*, 5> points;
+    const auto at = points_of(s);
+    for (int i = 0; i < 5; ++i) points[i] = &cache_.at(at[i].first, at[i].second);
+    return points;
+  }
+  bool instants_disagree(const Square& s) const {
+    SampleSummary seen;
+    for (const LatticePoint* p : corners_and_centre(s)) cache_.merge_instants(*p, seen);
+    return seen.needs_refinement(adaptive_.criteria);
+  }
+  // The spatial decision, on the points' time-integrated values: their means by contrast (and
+  // variance), their id sets by the id criteria. With one instant a point, these are the
+  // lecture's criteria on the five samples.
   bool disagree(const Square& s) const {
-    return needs_refinement(adaptive_.criteria, corners_and_centre(s));
+    const auto points = corners_and_centre(s);
+    const RefinementCriteria& c = adaptive_.criteria;
+    if (std::all_of(points.begin(), points.end(), [](const LatticePoint* p) {
+          return p->more == LatticePoint::one_instant;
+        })) {
+      // Sets of one id each: the criteria on the five samples themselves, as fast as ever.
+      SampleSummary samples;
+      for (const LatticePoint* p : points) samples.add(p->first);
+      return samples.needs_refinement(c);
+    }
+    auto differ = [&](IdSet PointInstants::*kind, std::uint32_t SampleValue::*id) {
+      const IdSet first = cache_.ids(*points[0], kind, id);
+      for (const LatticePoint* p : points) {
+        if (!(cache_.ids(*p, kind, id) == first)) return true;
+      }
+      return false;
+    };
+    if ((c.object && differ(&PointInstants::objects, &SampleValue::object)) ||
+        (c.signature && differ(&PointInstants::signatures, &SampleValue::signature)) ||
+        (c.trace_hash && differ(&PointInstants::trace_hashes, &SampleValue::trace_hash))) {
+      return true;
+    }
+    SampleSummary means;
+    for (const LatticePoint* p : points) means.add({.color = cache_.mean(*p)});
+    return means.needs_refinement(c);
   }
 
   // The same decisions as the refinement, from the same samples.
@@ -151,13 +225,15 @@ class CornerTile {
     }
     depth = std::max(depth, s.level);
     const auto f = corners_and_centre(s);
-    const Color &a = f[0].color, &b = f[1].color, &c = f[2].color, &d = f[3].color, &e = f[4].color;
+    const Color a = cache_.mean(*f[0]), b = cache_.mean(*f[1]), c = cache_.mean(*f[2]),
+                d = cache_.mean(*f[3]), e = cache_.mean(*f[4]);
     return s.level == max_level && disagree(s) ? split_square_value(a, b, c, d, e)
                                                : square_value(a, b, c, d, e);
   }
 
   const CornerLattice& lattice_;
   const AdaptiveSettings& adaptive_;
+  int max_instants_, initial_instants_;
   const PacketTracer& tracer_;
   LatticeCache& cache_;
   TileRect tile_;
@@ -184,18 +260,25 @@ CornerRefiner::CornerRefiner(const SceneGeometry& geometry, const RenderSettings
   if (adaptive.min_level < 0 || adaptive.min_level > adaptive.max_level) {
     throw InputError("--min-level must be from 0 to --max-level");
   }
+  if (adaptive.max_instants < 1 || adaptive.max_instants > 64 ||
+      (adaptive.max_instants & (adaptive.max_instants - 1)) != 0) {
+    throw InputError("--max-instants must be a power of two from 1 to 64");
+  }
 }
 
 RenderedFrame CornerRefiner::render_frame(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
   const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter);
   const CornerLattice lattice(adaptive_, settings_.seed, frame);
+  // An instant is an instant however often it is looked at.
+  const int max_instants = settings_.shutter.instantaneous() ? 1 : adaptive_.max_instants;
   Image image(settings_.width, settings_.height);
   Image map = adaptive_.record_map ? Image(settings_.width, settings_.height) : Image();
   tbb::enumerable_thread_specific<LatticeCache> caches;
   for_each_tile(TileGrid(settings_.width, settings_.height), meter,
                 [&](const TileRect& rect, TileCounters& counters) {
-                  CornerTile tile(lattice, adaptive_, traced.tracer(), caches.local(), rect);
+                  CornerTile tile(lattice, adaptive_, max_instants, traced.tracer(), caches.local(),
+                                  rect);
                   tile.sample_initial_squares();
                   tile.refine();
                   tile.reconstruct(image, adaptive_.record_map ? &map : nullptr);

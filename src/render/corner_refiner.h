@@ -14,10 +14,13 @@ namespace shutter {
 // and centres are sampled, down to max_level. Samples sit on a lattice of 2^-(max_level+1)
 // pixel, so a corner is shared by every square, pixel and level that touches it and traced
 // once per tile (a tile owns a private cache; positions on a tile's border are traced by each
-// tile that needs them). Each sample also has a time τ, stratified over the shutter by its
-// lattice position (CornerLattice), so moving edges refine too.
+// tile that needs them). Each point also has a time τ, stratified over the shutter by its
+// lattice position (CornerLattice). Under an open shutter a point is the mean of instants from
+// τ on (LatticePoint), two to start with and twice as many, up to max_instants, wherever the
+// instants its square's points saw disagree; the spatial criteria then compare the points'
+// means and the sets of ids they saw (docs/adaptive.md, In space-time).
 //
-// A pixel's value (docs/adaptive.md): a square that was not split is worth
+// A pixel's value (docs/adaptive.md), from the points' means: a square that was not split is worth
 // ½E + ⅛(A+B+C+D); a split square is the mean of its four; a square at max_level whose
 // samples still disagree is cut along the diagonal whose end samples agree best, into two
 // triangles each worth the mean of its three corners and E, that is (2P + 2Q + 2E + R + S)/8

@@ -4,25 +4,27 @@
 #include <vector>
 
 #include "core/dcheck.h"
-#include "render/sample_value.h"
+#include "render/lattice_point.h"
 
 namespace shutter {
 
-// The corner refiner's samples within one tile, keyed by lattice position (x, y in lattice
-// units relative to the tile's corner, 0..side inclusive), so that a corner shared by
-// neighbouring squares, pixels and levels is traced once. Dense, and reset in O(1) by a
-// generation count, because one is reused for every tile a thread renders.
+// The corner refiner's lattice points within one tile, keyed by lattice position (x, y in
+// lattice units relative to the tile's corner, 0..side inclusive), so that a corner shared by
+// neighbouring squares, pixels and levels is traced once, and the instants of the points that
+// take more than one. Dense, and reset in O(1) by a generation count, because one is reused
+// for every tile a thread renders.
 class LatticeCache {
  public:
   void reset(int side) {
     const auto needed = static_cast<std::size_t>(side + 1) * (side + 1);
-    if (values_.size() < needed) {
-      values_.resize(needed);
+    if (points_.size() < needed) {
+      points_.resize(needed);
       stamps_.assign(needed, 0);
       generation_ = 0;
     }
     stride_ = side + 1;
     ++generation_;
+    instants_.clear();
   }
   // Marks (x, y) as taken and returns true if it was not yet.
   bool claim(int x, int y) {
@@ -31,8 +33,42 @@ class LatticeCache {
     stamp = generation_;
     return true;
   }
-  SampleValue& at(int x, int y) { return values_[index(x, y)]; }
-  const SampleValue& at(int x, int y) const { return values_[index(x, y)]; }
+  LatticePoint& at(int x, int y) { return points_[index(x, y)]; }
+  const LatticePoint& at(int x, int y) const { return points_[index(x, y)]; }
+
+  // Adds a traced instant's sample to point p.
+  void add(LatticePoint& p, const SampleValue& v) {
+    if (p.traced == 0) {
+      p.first = v;
+    } else {
+      if (p.more == LatticePoint::one_instant) {
+        p.more = static_cast<std::uint32_t>(instants_.size());
+        instants_.emplace_back().add(p.first);
+      }
+      instants_[p.more].add(v);
+    }
+    ++p.traced;
+  }
+  // The point's value: the mean of its instants.
+  Color mean(const LatticePoint& p) const {
+    if (p.more == LatticePoint::one_instant) return p.first.color;
+    const PointInstants& i = instants_[p.more];
+    return {static_cast<float>(i.r / p.traced), static_cast<float>(i.g / p.traced),
+            static_cast<float>(i.b / p.traced)};
+  }
+  // Its instants' summary, for the criteria, merged into `into`.
+  void merge_instants(const LatticePoint& p, SampleSummary& into) const {
+    if (p.more == LatticePoint::one_instant) {
+      into.add(p.first);
+    } else {
+      into.merge(instants_[p.more].seen);
+    }
+  }
+  // The ids it saw, of one kind.
+  IdSet ids(const LatticePoint& p, IdSet PointInstants::*kind,
+            std::uint32_t SampleValue::*id) const {
+    return p.more == LatticePoint::one_instant ? IdSet(p.first.*id) : instants_[p.more].*kind;
+  }
 
  private:
   std::size_t index(int x, int y) const {
@@ -41,7 +77,8 @@ class LatticeCache {
            static_cast<std::size_t>(x);
   }
 
-  std::vector<SampleValue> values_;
+  std::vector<LatticePoint> points_;
+  std::vector<PointInstants> instants_;
   std::vector<std::uint32_t> stamps_;
   std::uint32_t generation_ = 0;
   int stride_ = 0;

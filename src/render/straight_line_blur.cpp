@@ -85,9 +85,10 @@ class HalfExtents {
 struct PixelIndex {
   int x, y;
 };
+// Clamped before the conversion, which a position far off the film would overflow.
 PixelIndex pixel_under(Point2 p, int width, int height) {
-  return {std::clamp(static_cast<int>(std::floor(p.x)), 0, width - 1),
-          std::clamp(static_cast<int>(std::floor(p.y)), 0, height - 1)};
+  return {static_cast<int>(std::clamp(std::floor(p.x), 0.0, width - 1.0)),
+          static_cast<int>(std::clamp(std::floor(p.y), 0.0, height - 1.0))};
 }
 
 struct Arrival {

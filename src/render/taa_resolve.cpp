@@ -50,7 +50,7 @@ Image taa_resolve(const Image& current, const Image& history, const PassMotion& 
     for (int x = 0; x < current.width(); ++x) {
       const Point2 back = motion.backward(x, y);
       const double hx = x + 0.5 + back.x, hy = y + 0.5 + back.y;
-      if (hx < 0 || hy < 0 || hx > current.width() || hy > current.height()) {
+      if (!(hx >= 0 && hy >= 0 && hx <= current.width() && hy <= current.height())) {
         out.at(x, y) = current.at(x, y);
         continue;
       }
