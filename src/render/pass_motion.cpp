@@ -24,13 +24,20 @@ bool nearer_or_faster(float d, const MotionVector& m, float best_d, const Motion
   return squared_speed(m) > squared_speed(best_m);
 }
 
-// The motion of the surfaces a pixel shows: its vectors over the share they cover.
-MotionVector surface_motion(const MotionVector& v, const MatteRanks& ranks) {
+// A motion across many films is as good as infinite to the image-space methods, and bounding
+// it keeps every position they derive from it far inside int's range; NaN moves nowhere.
+float bounded(float pixels, float limit) {
+  return pixels > -limit ? (pixels < limit ? pixels : limit) : (pixels <= -limit ? -limit : 0);
+}
+
+// The motion of the surfaces a pixel shows: its vectors over the share they cover, bounded.
+MotionVector surface_motion(const MotionVector& v, const MatteRanks& ranks, float limit) {
   float covered = 0;
   for (const PartShare& share : ranks) covered += share.coverage;
-  if (covered <= 1e-3f) return {};
+  if (!(covered > 1e-3f)) return {};
   const float scale = 1 / std::min(covered, 1.0f);
-  return {v.forward_u * scale, v.forward_v * scale, v.backward_u * scale, v.backward_v * scale};
+  return {bounded(v.forward_u * scale, limit), bounded(v.forward_v * scale, limit),
+          bounded(v.backward_u * scale, limit), bounded(v.backward_v * scale, limit)};
 }
 
 }  // namespace
@@ -41,8 +48,9 @@ PassMotion::PassMotion(const FramePasses& passes, int width, int height)
   SHUTTER_DCHECK(passes.vectors.size() == pixels && passes.depth.size() == pixels &&
                  passes.mattes.size() == pixels);
   std::vector<MotionVector> surface(pixels);
+  const float limit = 8.0f * static_cast<float>(std::max(width, height));
   for (std::size_t i = 0; i < pixels; ++i) {
-    surface[i] = surface_motion(passes.vectors[i], passes.mattes[i]);
+    surface[i] = surface_motion(passes.vectors[i], passes.mattes[i], limit);
   }
   vectors_.resize(pixels);
   depth_.resize(pixels);

@@ -14,7 +14,8 @@ namespace shutter {
 // of would move at a third of the spoke's speed: each vector is divided by the share of its
 // pixel that surfaces cover (the sum of its matte ranks). Each pixel then takes the motion of
 // the nearest surface in its 3x3 block (Karis 2014's dilation; among surfaces at one depth,
-// the fastest), so that the sky's pixels at a moving edge move with it.
+// the fastest), so that the sky's pixels at a moving edge move with it. Vectors longer than
+// eight film sizes are cut to that length, and NaN ones count as still.
 class PassMotion {
  public:
   // From the passes of a width x height frame; they must hold vectors, depth and mattes.

@@ -85,10 +85,10 @@ class HalfExtents {
 struct PixelIndex {
   int x, y;
 };
-// Clamped before the conversion, which a position far off the film would overflow.
+// PassMotion bounds every vector by a few film sizes, so that q stays far inside int's range.
 PixelIndex pixel_under(Point2 p, int width, int height) {
-  return {static_cast<int>(std::clamp(std::floor(p.x), 0.0, width - 1.0)),
-          static_cast<int>(std::clamp(std::floor(p.y), 0.0, height - 1.0))};
+  return {std::clamp(static_cast<int>(std::floor(p.x)), 0, width - 1),
+          std::clamp(static_cast<int>(std::floor(p.y)), 0, height - 1)};
 }
 
 struct Arrival {
