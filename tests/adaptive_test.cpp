@@ -286,6 +286,42 @@ TEST(CornerRefiner, UnderMotionBlurItsErrorFallsWithTheBudgetAndNotWithLevelsAlo
   }
 }
 
+// The thin-picket test under motion blur: pickets 0.2 px wide sliding 0.15 px while a 360°
+// shutter is open sweep a band 0.35 px wide, and the lattice's columns half a pixel apart
+// catch a band exactly when one runs through it (a column's many points look at instants all
+// over the shutter), so a fraction 1 − 2 × 0.35 of the pickets is missed: the 1 − 2w of a still
+// picket, with w the swept width (measured 0.34; 0.49 with one instant a point). A minimum
+// level of 2 catches them all, as for still ones.
+TEST(CornerRefiner, MissesBlurredThinPicketsAsTheirSweptWidthPredicts) {
+  constexpr int count = 90;
+  constexpr double spacing = 3.37, width = 0.2, sweep = 0.15;
+  Scene scene = flat_scene(320, 24, 0.01);
+  Fence sliding = pickets(count, width * 0.01, spacing * 0.01, 0.013, {1, 1, 1});
+  sliding.velocity = sweep * 0.01 * scene.animation.fps;
+  scene.add(sliding);
+  auto missed = [&](const AdaptiveSettings& a) {
+    const Image image = render_corners(scene, a, 360).image;
+    int misses = 0;
+    for (int i = 0; i < count; ++i) {
+      // The band spans [1.3 + i·spacing, + width + sweep) pixels: its column or the next.
+      const double left = 1.3 + i * spacing;
+      bool seen = false;
+      for (int column = static_cast<int>(std::floor(left));
+           column <= static_cast<int>(std::floor(left + width + sweep)); ++column) {
+        for (int y = 0; y < 24; ++y) seen |= image.at(column, y).r > scene.background.r + 1e-4f;
+      }
+      misses += !seen;
+    }
+    return static_cast<double>(misses) / count;
+  };
+  const double expected = 1 - 2 * (width + sweep);
+  const double in_space_time = missed({.max_level = 3});
+  EXPECT_NEAR(in_space_time, expected, 3 * std::sqrt(expected * (1 - expected) / count));
+  // One instant a point looks at each column's points once each, and misses more.
+  EXPECT_GT(missed({.max_level = 3, .max_instants = 1}), in_space_time);
+  EXPECT_EQ(missed({.max_level = 3, .min_level = 2}), 0.0);
+}
+
 // Under an instantaneous shutter an instant is an instant: every point takes one, and the
 // frame is the lecture's refiner's, bit for bit, whatever --max-instants says.
 TEST(CornerRefiner, AStillFrameIsTheSameWhateverTheInstants) {
