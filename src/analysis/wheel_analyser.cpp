@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/bilinear.h"
 #include "core/error.h"
 #include "core/luminance.h"
 #include "objects/wheel.h"
@@ -18,16 +19,13 @@ namespace {
 constexpr int angles = 1024;
 constexpr int radii = 8;
 
-// Bilinear luminance at film position (x, y), pixel centres at half-integers, clamped at edges.
+// Bilinear luminance at film position (x, y), in double, as the harmonics sum it.
 double sample(const Image& image, double x, double y) {
-  const double fx = std::clamp(x - 0.5, 0.0, image.width() - 1.0);
-  const double fy = std::clamp(y - 0.5, 0.0, image.height() - 1.0);
-  const int x0 = std::min(static_cast<int>(fx), std::max(image.width() - 2, 0));
-  const int y0 = std::min(static_cast<int>(fy), std::max(image.height() - 2, 0));
-  const int x1 = std::min(x0 + 1, image.width() - 1), y1 = std::min(y0 + 1, image.height() - 1);
-  const double ax = fx - x0, ay = fy - y0;
-  return (1 - ay) * ((1 - ax) * luminance(image.at(x0, y0)) + ax * luminance(image.at(x1, y0))) +
-         ay * ((1 - ax) * luminance(image.at(x0, y1)) + ax * luminance(image.at(x1, y1)));
+  const BilinearTaps t = bilinear_taps(image.width(), image.height(), x, y);
+  const double ax = t.ax, ay = t.ay;
+  return (1 - ay) *
+             ((1 - ax) * luminance(image.at(t.x0, t.y0)) + ax * luminance(image.at(t.x1, t.y0))) +
+         ay * ((1 - ax) * luminance(image.at(t.x0, t.y1)) + ax * luminance(image.at(t.x1, t.y1)));
 }
 
 }  // namespace

@@ -23,10 +23,12 @@ std::string passes_beyond(const IntegratorSetup& s, const PassSet& available,
   return missing.empty() ? "" : "it does not write --passes " + missing + ": " + why;
 }
 
-// Why the image-space integrators write only the vectors and depth they work from.
-const std::string image_space_passes =
-    "its passes are those of the sharp instant it starts from, and its mattes and sample counts "
-    "would describe that instant, not the image it writes";
+// The image-space integrators write only the vectors and depth they work from.
+std::string image_space_passes_unsupported(const IntegratorSetup& s) {
+  return passes_beyond(s, {.vectors = true, .depth = true},
+                       "its passes are those of the sharp instant it starts from, and its mattes "
+                       "and sample counts would describe that instant, not the image it writes");
+}
 
 }  // namespace
 
@@ -125,10 +127,7 @@ const NamedTable<IntegratorEntry>& integrators() {
             [](const IntegratorSetup& s) {
               return VectorBlurIntegrator::unsupported(s.geometry.scene(), s.settings.shutter);
             },
-        .passes_unsupported =
-            [](const IntegratorSetup& s) {
-              return passes_beyond(s, {.vectors = true, .depth = true}, image_space_passes);
-            },
+        .passes_unsupported = image_space_passes_unsupported,
         .make =
             [](const IntegratorSetup& s) {
               return std::make_unique<VectorBlurIntegrator>(s.geometry, s.pattern, s.filter,
@@ -139,10 +138,7 @@ const NamedTable<IntegratorEntry>& integrators() {
         .uses_pattern = false,
         .unsupported =
             [](const IntegratorSetup& s) { return TaaIntegrator::unsupported(s.geometry.scene()); },
-        .passes_unsupported =
-            [](const IntegratorSetup& s) {
-              return passes_beyond(s, {.vectors = true, .depth = true}, image_space_passes);
-            },
+        .passes_unsupported = image_space_passes_unsupported,
         .make =
             [](const IntegratorSetup& s) {
               return std::make_unique<TaaIntegrator>(s.geometry, s.settings, s.taa_blend);

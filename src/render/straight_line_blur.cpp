@@ -8,13 +8,15 @@
 
 #include "core/bilinear.h"
 #include "core/hash.h"
+#include "core/split_mix64.h"
 
 namespace shutter {
 
 namespace {
 
 constexpr int tile_side = 16;
-// Fixed-point steps from each start: enough for a wheel turning a radian in half a shutter.
+// The most fixed-point steps a search takes after its start: one that has not settled by then
+// is judged by how near its last step lands.
 constexpr int solver_steps = 3;
 // Instants per pixel that the fastest surface around a pixel crosses during the shutter: the
 // midpoint rule over the bilinear image then stays below the image's own error on a
@@ -136,8 +138,7 @@ Color blurred_pixel(const Image& sharp, const HalfExtents& extents, const PassMo
   const int wanted = static_cast<int>(std::ceil(2 * reach * instants_per_pixel));
   const bool sparse = wanted > max_even_instants;
   const int instants = sparse ? sparse_instants : std::max(wanted, 2);
-  const double offset =
-      sparse ? static_cast<double>(mix64(pixel_key(0, 0, px, py)) >> 11) * 0x1p-53 : 0.5;
+  const double offset = sparse ? SplitMix64(pixel_key(0, 0, px, py)).next_double() : 0.5;
   const Point2 x{px + 0.5, py + 0.5};
   const Point2 own = extents.at(px, py);
   const float own_depth = motion.depth(px, py);
