@@ -20,7 +20,8 @@ CornerLattice::CornerLattice(const AdaptiveSettings& a, std::uint64_t seed, std:
       max_level_(a.max_level),
       initial_level_(a.min_level),
       jitter_(a.jitter_initial),
-      key_(hash_combine(mix64(seed ^ 0x5bd1e9955bd1e995ULL), static_cast<std::uint64_t>(frame))) {}
+      key_(hash_combine(mix64(seed ^ 0x5bd1e9955bd1e995ULL), static_cast<std::uint64_t>(frame))),
+      scramble_table_(scramble_table()) {}
 
 FilmSample CornerLattice::at(long X, long Y) const {
   // The level at which the point is first sampled, as a square corner or a centre, and its
@@ -36,7 +37,7 @@ FilmSample CornerLattice::at(long X, long Y) const {
   }
   const double u =
       stratified_time(static_cast<std::uint64_t>(X / size), static_cast<std::uint64_t>(Y / size),
-                      hash_combine(key_, static_cast<std::uint64_t>(2 * level + kind)));
+                      2 * level + kind);
   double x = static_cast<double>(X), y = static_cast<double>(Y);
   if (jitter_ && level <= initial_level_) {
     // Within a quarter of the initial squares' size, so the jittered lattice keeps its order.
@@ -50,27 +51,64 @@ FilmSample CornerLattice::at(long X, long Y) const {
 }
 
 double CornerLattice::instant(double first, std::uint32_t k) {
-  const double t = first + radical_inverse(2, k);
+  const double t = first + unit_from_bits(reverse_bits(k));
   return t < 1 ? t : t - 1;
 }
 
-double CornerLattice::stratified_time(std::uint64_t i, std::uint64_t j, std::uint64_t key) {
-  constexpr int digits = 10;
-  static constexpr std::uint8_t permutations[24][4] = {
-      {0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 1, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {0, 3, 2, 1},
-      {1, 0, 2, 3}, {1, 0, 3, 2}, {1, 2, 0, 3}, {1, 2, 3, 0}, {1, 3, 0, 2}, {1, 3, 2, 0},
-      {2, 0, 1, 3}, {2, 0, 3, 1}, {2, 1, 0, 3}, {2, 1, 3, 0}, {2, 3, 0, 1}, {2, 3, 1, 0},
-      {3, 0, 1, 2}, {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 1, 2, 0}, {3, 2, 0, 1}, {3, 2, 1, 0}};
-  std::uint64_t prefix = key, strata = 0;
-  for (int k = 0; k < digits; ++k) {
-    const unsigned digit = static_cast<unsigned>(((i >> k) & 1) | (((j >> k) & 1) << 1));
-    const std::uint64_t h = mix64(prefix);
-    const unsigned scrambled = permutations[h % 24][digit];
-    strata = strata * 4 + scrambled;
-    prefix = hash_combine(prefix, scrambled);
+namespace {
+
+constexpr int scramble_digits = 10;
+constexpr std::uint8_t digit_permutations[24][4] = {
+    {0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 1, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {0, 3, 2, 1},
+    {1, 0, 2, 3}, {1, 0, 3, 2}, {1, 2, 0, 3}, {1, 2, 3, 0}, {1, 3, 0, 2}, {1, 3, 2, 0},
+    {2, 0, 1, 3}, {2, 0, 3, 1}, {2, 1, 0, 3}, {2, 1, 3, 0}, {2, 3, 0, 1}, {2, 3, 1, 0},
+    {3, 0, 1, 2}, {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 1, 2, 0}, {3, 2, 0, 1}, {3, 2, 1, 0}};
+
+// Digit k of the Morton index of (i, j).
+unsigned morton_digit(std::uint64_t i, std::uint64_t j, int k) {
+  return static_cast<unsigned>(((i >> k) & 1) | (((j >> k) & 1) << 1));
+}
+
+}  // namespace
+
+std::vector<CornerLattice::ScrambleState> CornerLattice::scramble_table() const {
+  // Two keys a level (corners, centres), for the levels a point can be born at and the one
+  // past them that at() gives a position that is neither.
+  const int keys = 2 * (max_level_ + 2);
+  std::vector<ScrambleState> table(static_cast<std::size_t>(keys) * table_size);
+  for (int q = 0; q < keys; ++q) {
+    ScrambleState* states = &table[static_cast<std::size_t>(q) * table_size];
+    states[0] = {hash_combine(key_, static_cast<std::uint64_t>(q)), 0};
+    // After d digits, state p holds digits 0..d-1 in its low 2d bits; digit d extends it, in
+    // place: extending p writes p itself and states past the first 4^d.
+    for (int d = 0, count = 1; d < table_digits; ++d, count *= 4) {
+      for (int p = 0; p < count; ++p) {
+        const ScrambleState from = states[p];
+        const unsigned row = static_cast<unsigned>(mix64(from.prefix) % 24);
+        for (unsigned digit = 0; digit < 4; ++digit) {
+          const unsigned scrambled = digit_permutations[row][digit];
+          states[p + digit * count] = {hash_combine(from.prefix, scrambled),
+                                       from.strata * 4 + scrambled};
+        }
+      }
+    }
   }
-  const double within = unit_interval(mix64(prefix));
-  return (static_cast<double>(strata) + within) / static_cast<double>(1u << (2 * digits));
+  return table;
+}
+
+double CornerLattice::stratified_time(std::uint64_t i, std::uint64_t j, int key_index) const {
+  unsigned first_digits = 0;
+  for (int k = 0; k < table_digits; ++k) first_digits |= morton_digit(i, j, k) << (2 * k);
+  ScrambleState s =
+      scramble_table_[static_cast<std::size_t>(key_index) * table_size + first_digits];
+  for (int k = table_digits; k < scramble_digits; ++k) {
+    const unsigned scrambled =
+        digit_permutations[mix64(s.prefix) % 24][morton_digit(i, j, k)];
+    s = {hash_combine(s.prefix, scrambled), s.strata * 4 + scrambled};
+  }
+  const double within = unit_interval(mix64(s.prefix));
+  return (static_cast<double>(s.strata) + within) /
+         static_cast<double>(1u << (2 * scramble_digits));
 }
 
 }  // namespace shutter
