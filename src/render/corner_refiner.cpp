@@ -120,11 +120,17 @@ class CornerTile {
   }
   void request_instants(int x, int y, int n) {
     LatticePoint& p = cache_.at(x, y);
-    const FilmSample where = lattice_.at(origin_x_ + x, origin_y_ + y);
+    PointPlace where;
+    if (p.more != LatticePoint::one_instant) {
+      where = cache_.place(p);
+    } else {
+      const FilmSample at = lattice_.at(origin_x_ + x, origin_y_ + y);
+      where = {at.x, at.y, at.u};
+    }
     for (int k = p.queued; k < p.queued + n; ++k) {
-      pending_.push_back(
-          {where.x, where.y, CornerLattice::instant(where.u, static_cast<std::uint32_t>(k))});
-      pending_at_.emplace_back(x, y);
+      pending_.push_back({where.x, where.y,
+                          CornerLattice::instant(where.first_time, static_cast<std::uint32_t>(k))});
+      pending_at_.push_back({x, y, where.first_time});
     }
     p.queued = static_cast<std::uint16_t>(p.queued + n);
   }
@@ -135,7 +141,8 @@ class CornerTile {
     values_.resize(pending_.size());
     tracer_.trace_all(pending_, values_);
     for (std::size_t i = 0; i < pending_.size(); ++i) {
-      cache_.add(cache_.at(pending_at_[i].first, pending_at_[i].second), values_[i]);
+      const PendingInstant& at = pending_at_[i];
+      cache_.add(cache_.at(at.x, at.y), values_[i], {pending_[i].x, pending_[i].y, at.first_time});
     }
     traced_ += pending_.size();
     pending_.clear();
@@ -241,7 +248,12 @@ class CornerTile {
   long origin_x_, origin_y_;
   std::vector<Square> active_;
   std::vector<FilmSample> pending_;
-  std::vector<std::pair<int, int>> pending_at_;
+  // Which point each pending instant is of, and that point's first instant's time.
+  struct PendingInstant {
+    int x, y;
+    double first_time;
+  };
+  std::vector<PendingInstant> pending_at_;
   std::vector<SampleValue> values_;
   std::uint64_t traced_ = 0;
 };

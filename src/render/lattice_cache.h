@@ -36,18 +36,25 @@ class LatticeCache {
   LatticePoint& at(int x, int y) { return points_[index(x, y)]; }
   const LatticePoint& at(int x, int y) const { return points_[index(x, y)]; }
 
-  // Adds a traced instant's sample to point p.
-  void add(LatticePoint& p, const SampleValue& v) {
+  // Adds a traced instant's sample to point p, which lies at `place`.
+  void add(LatticePoint& p, const SampleValue& v, const PointPlace& place) {
     if (p.traced == 0) {
       p.first = v;
     } else {
       if (p.more == LatticePoint::one_instant) {
         p.more = static_cast<std::uint32_t>(instants_.size());
-        instants_.emplace_back().add(p.first);
+        PointInstants& more = instants_.emplace_back();
+        more.place = place;
+        more.add(p.first);
       }
       instants_[p.more].add(v);
     }
     ++p.traced;
+  }
+  // Where a point with more than one instant lies.
+  const PointPlace& place(const LatticePoint& p) const {
+    SHUTTER_DCHECK(p.more != LatticePoint::one_instant);
+    return instants_[p.more].place;
   }
   // The point's value: the mean of its instants.
   Color mean(const LatticePoint& p) const {

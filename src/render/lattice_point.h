@@ -1,6 +1,5 @@
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -20,28 +19,40 @@ class IdSet {
   explicit IdSet(std::uint32_t id) : ids_{id}, count_(1) {}
 
   void insert(std::uint32_t id) {
-    if (std::find(ids_.begin(), ids_.begin() + count_, id) != ids_.begin() + count_) return;
+    // Kept sorted by insertion: at most four ids, fewer compares than a sort.
+    std::uint8_t at = 0;
+    while (at < count_ && ids_[at] < id) ++at;
+    if (at < count_ && ids_[at] == id) return;
     if (count_ == ids_.size()) {
       overflowed_ = true;
       return;
     }
-    ids_[count_++] = id;
-    std::sort(ids_.begin(), ids_.begin() + count_);
+    for (std::uint8_t k = count_; k > at; --k) ids_[k] = ids_[k - 1];
+    ids_[at] = id;
+    ++count_;
   }
   bool operator==(const IdSet& o) const {
-    return !overflowed_ && !o.overflowed_ && count_ == o.count_ &&
-           std::equal(ids_.begin(), ids_.begin() + count_, o.ids_.begin());
+    // The slots past count_ stay 0, so the whole arrays compare.
+    return !overflowed_ && !o.overflowed_ && count_ == o.count_ && ids_ == o.ids_;
   }
 
  private:
   std::array<std::uint32_t, 4> ids_{};
-  std::size_t count_ = 0;
+  std::uint8_t count_ = 0;
   bool overflowed_ = false;
 };
 
+// Where a lattice point lies on the film (pixels) and when its first instant looks (the
+// shutter's [0, 1)): what its further instants start from.
+struct PointPlace {
+  double x, y, first_time;
+};
+
 // What a lattice point's instants saw, once it has more than one: their sums, their summary
-// for the criteria, and the id sets.
+// for the criteria, and the id sets; and its place, so that further instants need not
+// recompute it.
 struct PointInstants {
+  PointPlace place;
   double r = 0, g = 0, b = 0;
   SampleSummary seen;
   IdSet objects, signatures, trace_hashes;
