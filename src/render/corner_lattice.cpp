@@ -35,9 +35,8 @@ FilmSample CornerLattice::at(long X, long Y) const {
       break;
     }
   }
-  const double u =
-      stratified_time(static_cast<std::uint64_t>(X / size), static_cast<std::uint64_t>(Y / size),
-                      2 * level + kind);
+  const double u = stratified_time(static_cast<std::uint64_t>(X / size),
+                                   static_cast<std::uint64_t>(Y / size), 2 * level + kind);
   double x = static_cast<double>(X), y = static_cast<double>(Y);
   if (jitter_ && level <= initial_level_) {
     // Within a quarter of the initial squares' size, so the jittered lattice keeps its order.
@@ -102,8 +101,7 @@ double CornerLattice::stratified_time(std::uint64_t i, std::uint64_t j, int key_
   ScrambleState s =
       scramble_table_[static_cast<std::size_t>(key_index) * table_size + first_digits];
   for (int k = table_digits; k < scramble_digits; ++k) {
-    const unsigned scrambled =
-        digit_permutations[mix64(s.prefix) % 24][morton_digit(i, j, k)];
+    const unsigned scrambled = digit_permutations[mix64(s.prefix) % 24][morton_digit(i, j, k)];
     s = {hash_combine(s.prefix, scrambled), s.strata * 4 + scrambled};
   }
   const double within = unit_interval(mix64(s.prefix));

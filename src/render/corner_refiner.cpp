@@ -156,13 +156,22 @@ class CornerTile {
   // a thin trail that its neighbours met refines with them.
   void refine_in_time(const std::vector<Square>& squares) {
     if (max_instants_ <= initial_instants_) return;
+    // Once a round: a point shared by several squares doubles once.
+    const auto can_double = [&](const std::pair<int, int>& at) {
+      const LatticePoint& p = cache_.at(at.first, at.second);
+      return p.queued == p.traced && p.queued < max_instants_;
+    };
     for (;;) {
       for (const Square& s : squares) {
-        if (!instants_disagree(s)) continue;
-        for (const auto& [x, y] : points_of(s)) {
-          const LatticePoint& p = cache_.at(x, y);
-          // Once a round: a point shared by several squares doubles once.
-          if (p.queued == p.traced && p.queued < max_instants_) request_instants(x, y, p.queued);
+        const auto points = points_of(s);
+        // The cheap test first: a square none of whose points can double asks for nothing.
+        if (std::none_of(points.begin(), points.end(), can_double) || !instants_disagree(s)) {
+          continue;
+        }
+        for (const auto& at : points) {
+          if (can_double(at)) {
+            request_instants(at.first, at.second, cache_.at(at.first, at.second).queued);
+          }
         }
       }
       if (pending_.empty()) return;
@@ -194,9 +203,8 @@ class CornerTile {
   bool disagree(const Square& s) const {
     const auto points = corners_and_centre(s);
     const RefinementCriteria& c = adaptive_.criteria;
-    if (std::all_of(points.begin(), points.end(), [](const LatticePoint* p) {
-          return p->more == LatticePoint::one_instant;
-        })) {
+    if (std::all_of(points.begin(), points.end(),
+                    [](const LatticePoint* p) { return p->more == LatticePoint::one_instant; })) {
       // Sets of one id each: the criteria on the five samples themselves, as fast as ever.
       SampleSummary samples;
       for (const LatticePoint* p : points) samples.add(p->first);
