@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -158,14 +159,25 @@ constexpr ShutterMethod shutter_methods[] = {
     {"adaptive-progressive-sobol", "--integrator adaptive --refiner progressive --pattern sobol",
      "--max-spp", 4}};
 
-// Each method at power-of-two budgets, until it is below the smallest error Cycles reached.
+// The budgets a method is tried at: 2^(k/2) rounded, so that the cheapest one that reaches an
+// error is at most about 1.4 times what that error needs (powers of two left up to 2x).
+std::vector<int> half_octave_budgets(int smallest, int largest) {
+  std::vector<int> budgets;
+  for (int k = 0;; ++k) {
+    const int n = static_cast<int>(std::lround(std::exp2(k / 2.0)));
+    if (n > largest) return budgets;
+    if (n >= smallest && (budgets.empty() || n != budgets.back())) budgets.push_back(n);
+  }
+}
+
+// Each method at half-octave budgets, until it is below the smallest error Cycles reached.
 std::vector<Measured> shutter_runs(const SceneSetup& s, const BenchScene& reference,
                                    double target_rmse, const fs::path& dir, const BenchOptions& o) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const fs::path stats = dir / "stats.json";
   std::vector<Measured> runs;
   for (const ShutterMethod& method : shutter_methods) {
-    for (int n = method.smallest; n <= 65536; n *= 2) {
+    for (const int n : half_octave_budgets(method.smallest, 65536)) {
       const std::string command =
           shell_quoted(self) + " render " +
           shell_quoted(fs::path(o.scenes_dir) / (std::string(s.name) + ".toml")) + " -o " +
