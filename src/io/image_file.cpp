@@ -12,11 +12,9 @@ namespace shutter {
 
 void write_image(const std::string& path, const Image& image) {
   if (lowercase_extension(path) == ".exr") {
-    LayeredPixels rgb{.width = image.width(), .height = image.height(), .channels = {"R", "G", "B"}};
-    static_assert(sizeof(Color) == 3 * sizeof(float));
-    const auto* first = reinterpret_cast<const float*>(image.data());
-    rgb.values.assign(first, first + 3 * static_cast<std::size_t>(image.width()) * image.height());
-    write_whole_file(path, encode_exr(rgb));
+    // The frame's layers without passes: its R, G, B. Copying the image costs little beside
+    // the compression.
+    write_whole_file(path, encode_exr(compositing_layers(RenderedFrame{.beauty = image})));
     return;
   }
   const Rgb8Image encoded = to_srgb8(image);
