@@ -18,8 +18,8 @@ void write_image(const std::string& path, const Image& image) {
     return;
   }
   const Rgb8Image encoded = to_srgb8(image);
-  write_whole_file(path,
-                   image_codec().encode(path, image.width(), image.height(), encoded.pixels.data()));
+  write_whole_file(
+      path, image_codec().encode(path, image.width(), image.height(), encoded.pixels.data()));
 }
 
 void write_layered_image(const std::string& path, const RenderedFrame& frame) {

@@ -188,23 +188,32 @@ class WheelCoverage final : public ExactCoverage {
     // In the order s rises: g falls when the wheel turns forward, so multiples from the top.
     for (double i = 0; i <= last - first; ++i) {
       const double k = turn > 0 ? last - i : first + i;
-      const double s0 = std::clamp((g0 - (k * spacing + (turn > 0 ? window : -window))) / turn,
-                                   0.0, 1.0);
-      const double s1 = std::clamp((g0 - (k * spacing - (turn > 0 ? window : -window))) / turn,
-                                   0.0, 1.0);
+      const double s0 =
+          std::clamp((g0 - (k * spacing + (turn > 0 ? window : -window))) / turn, 0.0, 1.0);
+      const double s1 =
+          std::clamp((g0 - (k * spacing - (turn > 0 ? window : -window))) / turn, 0.0, 1.0);
       if (s1 > s0) fn(from + s0 * length, i == last - first && s1 == 1.0 ? to : from + s1 * length);
     }
   }
 
-  // K whole periods and a remainder r: K + 1 copies of [0, r] and K of [r, period], each to
-  // its share of the tolerance.
-  template <class Over>
-  double over_periods(const Over& over) const {
+  // An exposure of K whole periods and a remainder r: K + 1 copies of [0, r] and K of
+  // [r, period], each integrated once.
+  struct PeriodSpan {
+    double from, to, copies;
+  };
+  std::array<PeriodSpan, 2> period_spans() const {
     const double k = periods_->whole, period = periods_->length;
     const double r = std::max(0.0, 1 - k * period);
-    const double head = over(0, r, f_.tolerance / (2 * (k + 1)));
-    const double tail = over(r, period, f_.tolerance / (2 * k));
-    return (k + 1) * head + k * tail;
+    return {{{0, r, k + 1}, {r, period, k}}};
+  }
+  // Each span to its share of the tolerance.
+  template <class Over>
+  double over_periods(const Over& over) const {
+    double area = 0;
+    for (const PeriodSpan& span : period_spans()) {
+      area += span.copies * over(span.from, span.to, f_.tolerance / (2 * span.copies));
+    }
+    return area;
   }
 
   FilmFootprint footprint() const override {
@@ -229,9 +238,7 @@ class WheelCoverage final : public ExactCoverage {
       });
     };
     if (periods_) {
-      const double rest = std::max(0.0, 1 - periods_->whole * periods_->length);
-      count(0, rest);
-      count(rest, periods_->length);
+      for (const PeriodSpan& span : period_spans()) count(span.from, span.to);
     } else {
       count(0, 1);
     }
