@@ -1,7 +1,5 @@
 #include "render/corner_lattice.h"
 
-#include <cmath>
-
 #include "core/hash.h"
 #include "sampling/radical_inverse.h"
 
@@ -70,6 +68,16 @@ unsigned morton_digit(std::uint64_t i, std::uint64_t j, int k) {
 
 }  // namespace
 
+unsigned CornerLattice::ScrambleState::permutation() const {
+  return static_cast<unsigned>(mix64(prefix) % 24);
+}
+
+CornerLattice::ScrambleState CornerLattice::ScrambleState::after(unsigned permutation,
+                                                                 unsigned digit) const {
+  const unsigned scrambled = digit_permutations[permutation][digit];
+  return {hash_combine(prefix, scrambled), strata * 4 + scrambled};
+}
+
 std::vector<CornerLattice::ScrambleState> CornerLattice::scramble_table() const {
   // Two keys a level (corners, centres), for the levels a point can be born at and the one
   // past them that at() gives a position that is neither.
@@ -83,11 +91,9 @@ std::vector<CornerLattice::ScrambleState> CornerLattice::scramble_table() const 
     for (int d = 0, count = 1; d < table_digits; ++d, count *= 4) {
       for (int p = 0; p < count; ++p) {
         const ScrambleState from = states[p];
-        const unsigned row = static_cast<unsigned>(mix64(from.prefix) % 24);
+        const unsigned permutation = from.permutation();
         for (unsigned digit = 0; digit < 4; ++digit) {
-          const unsigned scrambled = digit_permutations[row][digit];
-          states[p + digit * count] = {hash_combine(from.prefix, scrambled),
-                                       from.strata * 4 + scrambled};
+          states[p + digit * count] = from.after(permutation, digit);
         }
       }
     }
@@ -101,8 +107,7 @@ double CornerLattice::stratified_time(std::uint64_t i, std::uint64_t j, int key_
   ScrambleState s =
       scramble_table_[static_cast<std::size_t>(key_index) * table_size + first_digits];
   for (int k = table_digits; k < scramble_digits; ++k) {
-    const unsigned scrambled = digit_permutations[mix64(s.prefix) % 24][morton_digit(i, j, k)];
-    s = {hash_combine(s.prefix, scrambled), s.strata * 4 + scrambled};
+    s = s.after(s.permutation(), morton_digit(i, j, k));
   }
   const double within = unit_interval(mix64(s.prefix));
   return (static_cast<double>(s.strata) + within) /

@@ -30,6 +30,10 @@ class CornerLattice {
   // Where a scrambling's chain of hashes stands after some of a point's digits.
   struct ScrambleState {
     std::uint64_t prefix, strata;
+    // Which permutation the next digit takes: the one the hash of the digits so far picks.
+    unsigned permutation() const;
+    // The state after that digit, permuted by `permutation`.
+    ScrambleState after(unsigned permutation, unsigned digit) const;
   };
   // Its first digits are the low bits of the point's coordinates, and every point whose low
   // bits agree shares their hashes: a table holds them, a frame's lattice computing them once.

@@ -17,8 +17,9 @@ namespace shutter {
 // as the fastest surface around it, the tile-max velocity of McGuire et al. 2012); the
 // pixel's own surface counts too while it has not left the pixel's centre. Of the surfaces
 // found, the nearest wins; with none, the pixel was uncovered by a surface moving away and
-// shows the farthest surface the searches passed: the sharp frame never saw what lay behind. Colours are interpolated bilinearly, so a
-// whole frame translating uniformly is blurred exactly as the sharp frame's pixels allow.
+// shows the farthest surface the searches passed: the sharp frame never saw what lay behind.
+// Colours are interpolated bilinearly, so a whole frame translating uniformly is blurred
+// exactly as the sharp frame's pixels allow.
 //
 // half_exposure: half the shutter's open interval, in frame intervals. Pixels run in parallel
 // and each depends only on the inputs: the result is the same for any thread count.
