@@ -255,9 +255,6 @@ TEST(CornerRefiner, MissesThinPicketsAsTheGeometryPredictsAndJitterOrAMinimumLev
   EXPECT_EQ(missed({.max_level = 3, .min_level = 2}), 0.0);
 }
 
-// The wheel turning fast under an open shutter: the blurred spokes refine, the background
-// does not, and at the same number of samples the error against exact is lower than uniform
-// n-rooks sampling's.
 // The corner refiner under motion blur (docs/adaptive.md, In space-time): each lattice point
 // averages instants stratified over the shutter, more of them where its square's instants
 // disagree. With one instant a point it converges to a biased value, deeper levels bringing
@@ -290,7 +287,7 @@ TEST(CornerRefiner, UnderMotionBlurItsErrorFallsWithTheBudgetAndNotWithLevelsAlo
 // shutter is open sweep a band 0.35 px wide, and the lattice's columns half a pixel apart
 // catch a band exactly when one runs through it (a column's many points look at instants all
 // over the shutter), so a fraction 1 − 2 × 0.35 of the pickets is missed: the 1 − 2w of a still
-// picket, with w the swept width (measured 0.34; 0.49 with one instant a point). A minimum
+// picket, with w the swept width (docs/adaptive.md has the measured fractions). A minimum
 // level of 2 catches them all, as for still ones.
 TEST(CornerRefiner, MissesBlurredThinPicketsAsTheirSweptWidthPredicts) {
   constexpr int count = 90;
@@ -330,6 +327,9 @@ TEST(CornerRefiner, AStillFrameIsTheSameWhateverTheInstants) {
             render_corners(scene, {.max_instants = 64}).image);
 }
 
+// The wheel turning fast under an open shutter: the blurred spokes refine, the background
+// does not, and at the same number of samples the error against exact is lower than uniform
+// n-rooks sampling's.
 TEST(ProgressiveRefiner, FollowsTheBlurredSpokesAndBeatsNRooksAtEqualSamples) {
   const Scene scene = testing::wheel_scene(2.0, 160, 90);
   EmbreeDevice device;
