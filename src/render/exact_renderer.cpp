@@ -194,7 +194,7 @@ Color ExactRenderer::global_pixel(const Exposure& exposure, int px, int py,
     }
   }
   // The fractions are of the pixel's area already: the weights sum to 1.
-  if (mattes) *mattes = shares.mattes(1.0, 1.0, false);
+  if (mattes) shares.rank_mattes(1.0, 1.0, false, *mattes);
   return value.color;
 }
 

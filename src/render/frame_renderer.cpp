@@ -87,7 +87,7 @@ void FrameRenderer::write_passes(const PixelPassSums& sums, double weight, doubl
         });
   }
   if (!passes.mattes.empty()) {
-    passes.mattes[index] = sums.mattes(weight, positive_weight, positive_only);
+    sums.rank_mattes(weight, positive_weight, positive_only, passes.mattes[index]);
   }
   if (!passes.samples.empty()) passes.samples[index] = static_cast<float>(samples);
   if (!passes.depth.empty()) passes.depth[index] = sums.nearest();

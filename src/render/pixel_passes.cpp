@@ -4,15 +4,15 @@
 
 namespace shutter {
 
-MatteRanks PixelPassSums::mattes(double weight, double positive_weight,
-                                 bool positive_only) const {
+void PixelPassSums::rank_mattes(double weight, double positive_weight, bool positive_only,
+                                MatteRanks& ranks) const {
   // Each share inserted once into the ranks, the largest first; a pixel sees few parts, so
   // insertion beats sorting them all. Equal shares go by object id, so that the order never
   // depends on which sample came first.
   const auto before = [](const PartShare& a, const PartShare& b) {
     return a.coverage != b.coverage ? a.coverage > b.coverage : a.object < b.object;
   };
-  MatteRanks ranks{};
+  ranks = {};
   int filled = 0;
   for (const PartSums& p : parts_) {
     const PartShare share{
@@ -23,7 +23,6 @@ MatteRanks PixelPassSums::mattes(double weight, double positive_weight,
     ranks[at] = share;
     filled = std::min(filled + 1, matte_ranks);
   }
-  return ranks;
 }
 
 FramePasses frame_passes(const PassSet& passes, int width, int height,

@@ -65,7 +65,10 @@ class PixelPassSums {
     return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
             static_cast<float>(v[3])};
   }
-  MatteRanks mattes(double weight, double positive_weight, bool positive_only) const;
+  // Written in place: ranks built on the stack and copied out are read back in wider loads
+  // than they were stored with, which stalls store-to-load forwarding.
+  void rank_mattes(double weight, double positive_weight, bool positive_only,
+                   MatteRanks& ranks) const;
 
  private:
   // A part's weight over all its samples and over those of positive weight.

@@ -272,7 +272,7 @@ void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, I
         if (mattes_) {
           const bool positive_only =
               negative_share_ > 0 && takes_positive_lobe(s.weight, s.lobe, negative_share_);
-          out.passes.mattes[index(x, y)] = s.mattes.mattes(s.weight, s.lobe.weight, positive_only);
+          s.mattes.rank_mattes(s.weight, s.lobe.weight, positive_only, out.passes.mattes[index(x, y)]);
         }
         if (map) {
           const float depth = most_ > initial_
