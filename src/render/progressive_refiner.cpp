@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <span>
 #include <vector>
 
 #include "core/error.h"
@@ -22,8 +23,9 @@ namespace shutter {
 struct ProgressivePixel {
   double sum[3] = {};
   double weight = 0;
-  PositiveLobe lobe;  // only for filters with negative lobes
-  SampleSummary summary;
+  PositiveLobe lobe;           // only for filters with negative lobes
+  SampleSummary summary;       // of its initial samples: what the choice of refining reads
+  LuminanceMoments luminance;  // of all its samples: what the variance criterion stops on
   int count = 0;
   PixelPassSums mattes;  // only for the Cryptomatte pass
 
@@ -45,20 +47,25 @@ constexpr int tile_size = TileGrid::tile_size;
 
 // A thread's working memory for the tiles it renders.
 struct TileBuffers {
-  struct Request {
-    ProgressivePixel* pixel;
-    double weight;  // the filter's, at the sample's offset
-  };
   struct Growth {
     int x, y;
-    std::size_t want;  // points the pixel has after this round
+    std::size_t have, want;  // points the pixel has before and after this round
   };
   std::vector<SamplePoint> points;  // tile_size² sets of `most` points
-  std::vector<Growth> growing;
+  std::vector<Growth> growing;      // in the order their samples are in `film`
   std::vector<FilmSample> film;
-  std::vector<Request> requests;
+  std::vector<double> weights;  // the filter's at each sample's offset; empty for a flat one
   std::vector<SampleValue> values;
 };
+
+}  // namespace
+
+struct ProgressiveScratch {
+  std::vector<ProgressivePixel> pixels;
+  tbb::enumerable_thread_specific<TileBuffers> buffers;
+};
+
+namespace {
 
 // One frame's refinement, in three phases: every pixel's initial points; the choice of the
 // pixels that refine, made for all before any refines, so that it does not depend on the
@@ -66,7 +73,7 @@ struct TileBuffers {
 class ProgressiveFrame {
  public:
   ProgressiveFrame(const ProgressiveRefiner::Config& config, const PacketTracer& tracer,
-                   std::int64_t frame, std::vector<ProgressivePixel>& pixels)
+                   std::int64_t frame, ProgressiveScratch& scratch)
       : c_(config),
         tracer_(tracer),
         frame_(frame),
@@ -78,7 +85,8 @@ class ProgressiveFrame {
         plain_mean_(config.filter.uniform()),
         negative_share_(config.filter.negative_share()),
         mattes_(config.settings.passes.cryptomatte),
-        pixels_(pixels) {
+        pixels_(scratch.pixels),
+        buffers_(scratch.buffers) {
     pixels_.resize(static_cast<std::size_t>(width_) * height_);  // reset tile by tile
   }
 
@@ -113,6 +121,9 @@ class ProgressiveFrame {
   // set, and all of them go out together, in packets, in pixel order. Returns how many.
   template <class Wants>
   std::size_t round(const TileRect& tile, TileBuffers& b, TileCounters& counters, Wants&& wants);
+  // A pixel's samples of one round, each of filter weight weights[k] (1 where null), in order.
+  void add_samples(std::span<const SampleValue> values, const double* weights,
+                   ProgressivePixel& s) const;
 
   const ProgressiveRefiner::Config& c_;
   const PacketTracer& tracer_;
@@ -125,14 +136,14 @@ class ProgressiveFrame {
   bool mattes_;
   std::vector<ProgressivePixel>& pixels_;
   std::vector<char> refine_;
-  tbb::enumerable_thread_specific<TileBuffers> buffers_;
+  tbb::enumerable_thread_specific<TileBuffers>& buffers_;
 };
 
 template <class Wants>
 std::size_t ProgressiveFrame::round(const TileRect& tile, TileBuffers& b, TileCounters& counters,
                                     Wants&& wants) {
   b.film.clear();
-  b.requests.clear();
+  b.weights.clear();
   b.growing.clear();
   // Points first, timed as a whole: a clock reading per pixel costs more than many patterns'
   // points.
@@ -148,37 +159,57 @@ std::size_t ProgressiveFrame::round(const TileRect& tile, TileBuffers& b, TileCo
         c_.pattern.generate(pixel_key(c_.settings.seed, frame_, x, y),
                             {points_of(b, x - tile.x0, y - tile.y0), have == 0 ? initial_ : most_});
       }
-      b.growing.push_back({x, y, want});
+      b.growing.push_back({x, y, have, want});
     }
   }
   counters.pattern_time += FrameMeter::Clock::now() - pattern_start;
   for (const TileBuffers::Growth& g : b.growing) {
-    ProgressivePixel& s = state(g.x, g.y);
     const SamplePoint* points = points_of(b, g.x - tile.x0, g.y - tile.y0);
-    for (auto k = static_cast<std::size_t>(s.count); k < g.want; ++k) {
+    for (std::size_t k = g.have; k < g.want; ++k) {
       const SamplePoint& p = points[k];
       b.film.push_back(film_sample(g.x, g.y, p, support_));
-      b.requests.push_back({&s, plain_mean_ ? 1.0
-                                            : c_.filter.weight(support_offset(p.x, support_),
-                                                               support_offset(p.y, support_))});
+      if (!plain_mean_) {
+        b.weights.push_back(
+            c_.filter.weight(support_offset(p.x, support_), support_offset(p.y, support_)));
+      }
     }
-    s.count = static_cast<int>(g.want);
   }
   b.values.resize(b.film.size());
   tracer_.trace_all(b.film, b.values);
-  for (std::size_t i = 0; i < b.film.size(); ++i) {
-    ProgressivePixel& s = *b.requests[i].pixel;
-    const double w = b.requests[i].weight;
-    s.sum[0] += w * b.values[i].color.r;
-    s.sum[1] += w * b.values[i].color.g;
-    s.sum[2] += w * b.values[i].color.b;
-    s.weight += w;
-    if (negative_share_ > 0) s.lobe.add(b.values[i].color, w);
-    s.summary.add(b.values[i]);
-    if (mattes_ && b.values[i].object != 0) s.mattes.add(b.values[i].object, w);
+  std::size_t first = 0;
+  for (const TileBuffers::Growth& g : b.growing) {
+    const std::size_t n = g.want - g.have;
+    add_samples({&b.values[first], n}, plain_mean_ ? nullptr : &b.weights[first], state(g.x, g.y));
+    first += n;
   }
   counters.samples += b.film.size();
   return b.film.size();
+}
+
+// The running sums are kept in locals over the pixel's run: updated in place, each sample's
+// sums would wait on the store of the one before. Same order of additions, same results.
+void ProgressiveFrame::add_samples(std::span<const SampleValue> values, const double* weights,
+                                   ProgressivePixel& s) const {
+  double sum[3] = {s.sum[0], s.sum[1], s.sum[2]};
+  double weight = s.weight;
+  LuminanceMoments luminance = s.luminance;
+  const bool initial = s.count == 0;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const SampleValue& v = values[k];
+    const double w = weights ? weights[k] : 1.0;
+    sum[0] += w * v.color.r;
+    sum[1] += w * v.color.g;
+    sum[2] += w * v.color.b;
+    weight += w;
+    if (negative_share_ > 0) s.lobe.add(v.color, w);
+    luminance.add(v.color);
+    if (initial) s.summary.add(v);
+    if (mattes_ && v.object != 0) s.mattes.add(v.object, w);
+  }
+  std::copy(std::begin(sum), std::end(sum), s.sum);
+  s.weight = weight;
+  s.luminance = luminance;
+  s.count += static_cast<int>(values.size());
 }
 
 // A pixel refines when any 3x3 block within a pixel of it has initial samples that disagree:
@@ -237,18 +268,13 @@ void ProgressiveFrame::choose_refining_pixels() {
 void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, Image* map) {
   Image& image = out.beauty;
   std::vector<float>& samples = out.passes.samples;
-  RefinementCriteria variance_only{.contrast = false,
-                                   .variance = true,
-                                   .object = false,
-                                   .signature = false,
-                                   .trace_hash = false};
-  variance_only.variance_threshold = c_.adaptive.criteria.variance_threshold;
+  const RefinementCriteria& criteria = c_.adaptive.criteria;
   const Color background = c_.geometry.scene().background;
   for_each_tile(grid(), meter, [&](const TileRect& tile, TileCounters& counters) {
     auto wants = [&](int x, int y, std::size_t have) -> std::size_t {
       if (!refine_[index(x, y)] || have >= most_) return 0;
-      if (c_.adaptive.criteria.variance && have >= fewest_for_variance &&
-          !state(x, y).summary.needs_refinement(variance_only)) {
+      if (criteria.variance && have >= fewest_for_variance &&
+          state(x, y).luminance.standard_error() <= criteria.variance_threshold) {
         return 0;
       }
       return std::min(most_, std::max(have + 1, 2 * have));
@@ -272,7 +298,8 @@ void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, I
         if (mattes_) {
           const bool positive_only =
               negative_share_ > 0 && takes_positive_lobe(s.weight, s.lobe, negative_share_);
-          s.mattes.rank_mattes(s.weight, s.lobe.weight, positive_only, out.passes.mattes[index(x, y)]);
+          s.mattes.rank_mattes(s.weight, s.lobe.weight, positive_only,
+                               out.passes.mattes[index(x, y)]);
         }
         if (map) {
           const float depth = most_ > initial_
@@ -314,8 +341,8 @@ RenderedFrame ProgressiveRefiner::render_frame(std::int64_t frame, FrameStats* s
   FrameMeter meter;
   const RenderSettings& s = config_.settings;
   const TracedFrame traced(config_.geometry, camera_, s.shutter, frame, meter);
-  const auto pixels = pixel_buffers_.take();
-  ProgressiveFrame work(config_, traced.tracer(), frame, *pixels);
+  const auto scratch = scratch_.take();
+  ProgressiveFrame work(config_, traced.tracer(), frame, *scratch);
   RenderedFrame out{.beauty = Image(s.width, s.height),
                     .passes = frame_passes(s.passes, s.width, s.height,
                                            matte_names(config_.geometry.parts()))};

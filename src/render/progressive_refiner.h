@@ -13,8 +13,8 @@
 
 namespace shutter {
 
-// A pixel's running estimate while the progressive refiner renders a frame.
-struct ProgressivePixel;
+// A frame's working memory: the pixels' running estimates and each thread's tile buffers.
+struct ProgressiveScratch;
 
 // Refiner B of the `adaptive` integrator: every pixel takes the first initial_spp points of
 // its own progressive pattern (the pattern integrator's mapping onto filter support and
@@ -45,9 +45,9 @@ class ProgressiveRefiner final : public FrameIntegrator {
  private:
   Config config_;
   Camera camera_;
-  // The pixels' states, a buffer per frame in flight: allocated afresh, they cost a page
+  // A frame's working memory, one per frame in flight: allocated afresh, it costs a page
   // fault per 4 KiB, a good part of a frame at low sample counts.
-  mutable ScratchPool<std::vector<ProgressivePixel>> pixel_buffers_;
+  mutable ScratchPool<ProgressiveScratch> scratch_;
 };
 
 }  // namespace shutter

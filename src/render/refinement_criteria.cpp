@@ -28,8 +28,15 @@ const NamedTable<CriterionEntry>& criteria() {
   return table;
 }
 
+double LuminanceMoments::standard_error() const {
+  const double n = static_cast<double>(count_);
+  const double mean = sum_ / n;
+  const double variance = std::max(0.0, (squares_ - n * mean * mean) / (n - 1));
+  return std::sqrt(variance / n);
+}
+
 bool SampleSummary::needs_refinement(const RefinementCriteria& c) const {
-  if (count_ < 2) return false;
+  if (count() < 2) return false;
   if ((c.object && objects_differ_) || (c.signature && signatures_differ_) ||
       (c.trace_hash && hashes_differ_)) {
     return true;
@@ -39,13 +46,7 @@ bool SampleSummary::needs_refinement(const RefinementCriteria& c) const {
                      contrast_exceeds(low_.b, high_.b, c.contrast_threshold.b))) {
     return true;
   }
-  if (c.variance) {
-    const double n = static_cast<double>(count_);
-    const double mean = luminance_sum_ / n;
-    const double variance = std::max(0.0, (luminance_squares_ - n * mean * mean) / (n - 1));
-    if (std::sqrt(variance / n) > c.variance_threshold) return true;
-  }
-  return false;
+  return c.variance && luminance_.standard_error() > c.variance_threshold;
 }
 
 }  // namespace shutter

@@ -37,6 +37,30 @@ struct CriterionEntry {
 
 const NamedTable<CriterionEntry>& criteria();  // --criteria
 
+// The luminance moments of a group of samples, for the standard error of its mean: what the
+// variance criterion reads, and all a refining pixel's later samples need to keep.
+class LuminanceMoments {
+ public:
+  void add(const Color& c) {
+    const double y = luminance(c);
+    sum_ += y;
+    squares_ += y * y;
+    ++count_;
+  }
+  void merge(const LuminanceMoments& o) {
+    sum_ += o.sum_;
+    squares_ += o.squares_;
+    count_ += o.count_;
+  }
+  std::size_t count() const { return count_; }
+  // s / √n, for n ≥ 2.
+  double standard_error() const;
+
+ private:
+  std::size_t count_ = 0;
+  double sum_ = 0, squares_ = 0;
+};
+
 // What the criteria need to know of a group of samples, gathered one sample at a time and
 // mergeable, so a pixel's group can grow without keeping its samples.
 // add() and merge() are inline: the progressive refiner calls them for every sample and six
@@ -44,7 +68,7 @@ const NamedTable<CriterionEntry>& criteria();  // --criteria
 class SampleSummary {
  public:
   void add(const SampleValue& s) {
-    if (count_ == 0) {
+    if (count() == 0) {
       first_ = s;
       low_ = high_ = s.color;
     } else {
@@ -54,15 +78,12 @@ class SampleSummary {
       low_ = lower(low_, s.color);
       high_ = upper(high_, s.color);
     }
-    const double y = luminance(s.color);
-    luminance_sum_ += y;
-    luminance_squares_ += y * y;
-    ++count_;
+    luminance_.add(s.color);
   }
 
   void merge(const SampleSummary& o) {
-    if (o.count_ == 0) return;
-    if (count_ == 0) {
+    if (o.count() == 0) return;
+    if (count() == 0) {
       *this = o;
       return;
     }
@@ -71,12 +92,11 @@ class SampleSummary {
     hashes_differ_ |= o.hashes_differ_ || o.first_.trace_hash != first_.trace_hash;
     low_ = lower(low_, o.low_);
     high_ = upper(high_, o.high_);
-    luminance_sum_ += o.luminance_sum_;
-    luminance_squares_ += o.luminance_squares_;
-    count_ += o.count_;
+    luminance_.merge(o.luminance_);
   }
 
-  std::size_t count() const { return count_; }
+  std::size_t count() const { return luminance_.count(); }
+  const LuminanceMoments& luminance() const { return luminance_; }
   bool needs_refinement(const RefinementCriteria& criteria) const;
 
  private:
@@ -87,9 +107,8 @@ class SampleSummary {
     return {std::max(a.r, b.r), std::max(a.g, b.g), std::max(a.b, b.b)};
   }
 
-  std::size_t count_ = 0;
   Color low_, high_;
-  double luminance_sum_ = 0, luminance_squares_ = 0;
+  LuminanceMoments luminance_;
   SampleValue first_;
   bool objects_differ_ = false, signatures_differ_ = false, hashes_differ_ = false;
 };
