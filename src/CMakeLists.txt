@@ -1,6 +1,6 @@
 # One static library per module, linked in layers (docs/design.md):
 #   core <- sampling, filter, scene <- render <- objects <- anim, io, analysis <- app
-# and one plug-in, oiio_plugin/, that io loads at run time.
+# and two plug-ins, oiio_plugin/ and libav_plugin/, that io loads at run time.
 # A module's sources are every .cpp in its folder; the executable is a thin shell over app/.
 function(shutter_module name)
   cmake_parse_arguments(MODULE "" "" "DEPENDS" ${ARGN})
@@ -31,7 +31,7 @@ shutter_module(filter DEPENDS shutter_core)
 shutter_module(scene DEPENDS shutter_core shutter_toml)
 shutter_module(render DEPENDS shutter_sampling shutter_filter shutter_scene embree TBB::tbb)
 shutter_module(objects DEPENDS shutter_render)
-shutter_module(io DEPENDS shutter_core PkgConfig::LIBAV PkgConfig::MURMURHASH OpenEXR::OpenEXR
+shutter_module(io DEPENDS shutter_core PkgConfig::MURMURHASH OpenEXR::OpenEXR
                nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 shutter_module(anim DEPENDS shutter_render shutter_io)
 shutter_module(analysis DEPENDS shutter_objects)
@@ -42,7 +42,8 @@ target_compile_definitions(shutter_app PRIVATE SHUTTER_VERSION="${PROJECT_VERSIO
 # batches, the header is read once a batch (a unity build), not once a file.
 set_target_properties(shutter_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 target_compile_definitions(shutter_io PRIVATE SHUTTER_FONT_DIR="${SHUTTER_FONT_DIR}"
-                           SHUTTER_OIIO_PLUGIN="$<TARGET_FILE:shutter_oiio>")
+                           SHUTTER_OIIO_PLUGIN="$<TARGET_FILE:shutter_oiio>"
+                           SHUTTER_LIBAV_PLUGIN="$<TARGET_FILE:shutter_libav>")
 
 # OpenImageIO as a plug-in, loaded by io/image_codec.cpp on the first image read or written
 # (io/image_codec.h says why). Installed where the loader looks: ../lib/shutter from bin/.
@@ -53,6 +54,17 @@ set_target_properties(shutter_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden)
 shutter_warnings(shutter_oiio)
 add_dependencies(shutter_io shutter_oiio)
 install(TARGETS shutter_oiio LIBRARY DESTINATION lib/shutter)
+
+# FFmpeg's libav* as a plug-in too, loaded by io/video_library.cpp on the first video written
+# or read (io/video_library.h says why).
+file(GLOB SHUTTER_LIBAV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libav_plugin/*.cpp)
+add_library(shutter_libav MODULE ${SHUTTER_LIBAV_SOURCES})
+target_include_directories(shutter_libav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shutter_libav PRIVATE PkgConfig::LIBAV)
+set_target_properties(shutter_libav PROPERTIES CXX_VISIBILITY_PRESET hidden)
+shutter_warnings(shutter_libav)
+add_dependencies(shutter_io shutter_libav)
+install(TARGETS shutter_libav LIBRARY DESTINATION lib/shutter)
 
 # Everything, for the tests, benchmarks and fuzzer.
 add_library(shutter_lib INTERFACE)

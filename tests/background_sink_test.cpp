@@ -58,9 +58,9 @@ TEST(BackgroundSink, EveryFrameArrivesInOrderAndLosslessly) {
     }
     sink.finish();
   }
-  VideoReader reader(path);
+  const auto reader = open_video(path);
   std::size_t decoded = 0;
-  while (auto f = reader.next()) {
+  while (auto f = reader->next()) {
     ASSERT_LT(decoded, frames.size());
     EXPECT_EQ(f->image, to_srgb8(frames[decoded])) << "frame " << decoded;
     ++decoded;

@@ -43,6 +43,19 @@ TEST(FrontDoor, OutputExtensionsAreReadWithoutRegardToCase) {
   EXPECT_TRUE(std::filesystem::exists(dir / "frame_0000.EXR"));
 }
 
+// The codecs' hundred-odd libraries load only in processes that write or read a video
+// (io/video_library.h): a render to EXRs, the usual one, starts without them.
+TEST(FrontDoor, OnlyProcessesThatWriteAVideoLoadTheCodecs) {
+  const testing::TempDir dir;
+  const std::string render = "render " + wheel() + " --frames 0 --resolution 32x18 -q -o ";
+  const auto exrs = testing::run_shutter(render + (dir / "frame_%04d.exr"), "LD_DEBUG=files");
+  ASSERT_EQ(exrs.status, 0) << exrs.output;
+  EXPECT_EQ(exrs.output.find("libavcodec"), std::string::npos);
+  const auto video = testing::run_shutter(render + (dir / "wheel.mkv"), "LD_DEBUG=files");
+  ASSERT_EQ(video.status, 0) << video.output;
+  EXPECT_NE(video.output.find("libavcodec"), std::string::npos);
+}
+
 // Identical renders give identical files, of every output kind: no wall-clock time, encoder
 // version or random id in them (EXR's DateTime, Matroska's segment id, the muxer's tags).
 TEST(FrontDoor, IdenticalRendersWriteByteIdenticalFilesOfEveryKind) {

@@ -145,7 +145,7 @@ TEST(Hardening, AThousandFramesASecondSurviveTheRoundTrip) {
   const auto r = testing::run_shutter("render " + (dir / "fast.toml") +
                                       " --resolution 32x18 -q -o " + (dir / "fast.mkv"));
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_DOUBLE_EQ(VideoReader(dir / "fast.mkv").fps(), 1000.0);
+  EXPECT_DOUBLE_EQ(open_video(dir / "fast.mkv")->fps(), 1000.0);
 }
 
 // The RMSE of `scene`'s frame 3 at 64x36 rendered with Sobol' 64 spp against the exact

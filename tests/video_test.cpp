@@ -48,9 +48,9 @@ struct Decoded {
 };
 
 Decoded decode(const std::string& path) {
-  VideoReader reader(path);
-  Decoded d{{}, reader.width(), reader.height(), reader.fps(), reader.codec_name()};
-  while (auto f = reader.next()) d.frames.push_back(std::move(*f));
+  const auto reader = open_video(path);
+  Decoded d{{}, reader->width(), reader->height(), reader->fps(), reader->codec_name()};
+  while (auto f = reader->next()) d.frames.push_back(std::move(*f));
   return d;
 }
 
@@ -169,9 +169,9 @@ TEST(Outputs, NamesWithAColonOrAPercentAreWrittenAsGiven) {
     const auto r =
         testing::run_shutter(render + "'" + name + "'", "cd '" + dir.path().string() + "' &&");
     EXPECT_EQ(r.status, 0) << name << "\n" << r.output;
-    VideoReader video((dir.path() / name).string());
+    const auto video = open_video((dir.path() / name).string());
     int frames = 0;
-    while (video.next()) ++frames;
+    while (video->next()) ++frames;
     EXPECT_EQ(frames, 3) << name;
   }
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 3);

@@ -16,16 +16,16 @@ namespace {
 
 class VideoFrames final : public FrameSource {
  public:
-  explicit VideoFrames(const std::string& path) : reader_(path) {}
+  explicit VideoFrames(const std::string& path) : reader_(open_video(path)) {}
   std::optional<Image> next() override {
-    auto frame = reader_.next();
+    auto frame = reader_->next();
     if (!frame) return std::nullopt;
     return to_linear(frame->image);
   }
-  double fps() const override { return reader_.fps(); }
+  double fps() const override { return reader_->fps(); }
 
  private:
-  VideoReader reader_;
+  std::unique_ptr<VideoReader> reader_;
 };
 
 class SequenceFrames final : public FrameSource {

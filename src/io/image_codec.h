@@ -39,8 +39,7 @@ inline constexpr int image_codec_version = 3;
 // The symbol the plug-in exports: a function returning its table.
 inline constexpr const char* image_codec_symbol = "shutter_image_codec";
 
-// The plug-in's table, loaded on first use (thread-safe). It is looked for beside the
-// executable and in ../lib/shutter from it (an installed layout), then where the build put it.
+// The plug-in's table, loaded on first use (thread-safe; io/plugin_library.h says where from).
 const ImageCodec& image_codec();
 
 }  // namespace shutter

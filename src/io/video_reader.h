@@ -13,24 +13,22 @@ struct DecodedFrame {
   double seconds = 0;  // presentation time
 };
 
-// Decodes the best video stream of a file with libavformat and libavcodec into 8-bit sRGB
-// frames, one at a time. FFV1 RGB comes back exactly as written; YUV is converted with
+// The best video stream of a file, decoded one frame at a time into 8-bit sRGB by the video
+// plug-in (io/video_library.h). FFV1 RGB comes back exactly as written; YUV is converted with
 // the BT.709 matrix the encoder tags.
 class VideoReader {
  public:
-  explicit VideoReader(const std::string& path);
-  ~VideoReader();
+  virtual ~VideoReader() = default;
 
-  int width() const;
-  int height() const;
-  double fps() const;
-  std::string codec_name() const;
+  virtual int width() const = 0;
+  virtual int height() const = 0;
+  virtual double fps() const = 0;
+  virtual std::string codec_name() const = 0;
 
-  std::optional<DecodedFrame> next();
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
+  virtual std::optional<DecodedFrame> next() = 0;
 };
+
+// Throws InputError naming `path` when it is no video that can be read.
+std::unique_ptr<VideoReader> open_video(const std::string& path);
 
 }  // namespace shutter

@@ -1,4 +1,4 @@
-#include "io/libav_error.h"
+#include "libav_plugin/libav_error.h"
 
 extern "C" {
 #include <libavutil/error.h>
