@@ -45,26 +45,24 @@ target_compile_definitions(shutter_io PRIVATE SHUTTER_FONT_DIR="${SHUTTER_FONT_D
                            SHUTTER_OIIO_PLUGIN="$<TARGET_FILE:shutter_oiio>"
                            SHUTTER_LIBAV_PLUGIN="$<TARGET_FILE:shutter_libav>")
 
-# OpenImageIO as a plug-in, loaded by io/image_codec.cpp on the first image read or written
-# (io/image_codec.h says why). Installed where the loader looks: ../lib/shutter from bin/.
-add_library(shutter_oiio MODULE oiio_plugin/oiio_image_codec.cpp)
-target_include_directories(shutter_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shutter_oiio PRIVATE PkgConfig::OIIO)
-set_target_properties(shutter_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden)
-shutter_warnings(shutter_oiio)
-add_dependencies(shutter_io shutter_oiio)
-install(TARGETS shutter_oiio LIBRARY DESTINATION lib/shutter)
+# A plug-in: every .cpp in `folder`, as libshutter_<name>.so linking `library`, which io
+# loads at run time (io/plugin_library.h). Installed where the loader looks: ../lib/shutter
+# from bin/.
+function(shutter_plugin name folder library)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(shutter_${name} MODULE ${sources})
+  target_include_directories(shutter_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(shutter_${name} PRIVATE ${library})
+  set_target_properties(shutter_${name} PROPERTIES CXX_VISIBILITY_PRESET hidden)
+  shutter_warnings(shutter_${name})
+  add_dependencies(shutter_io shutter_${name})
+  install(TARGETS shutter_${name} LIBRARY DESTINATION lib/shutter)
+endfunction()
 
-# FFmpeg's libav* as a plug-in too, loaded by io/video_library.cpp on the first video written
-# or read (io/video_library.h says why).
-file(GLOB SHUTTER_LIBAV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libav_plugin/*.cpp)
-add_library(shutter_libav MODULE ${SHUTTER_LIBAV_SOURCES})
-target_include_directories(shutter_libav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shutter_libav PRIVATE PkgConfig::LIBAV)
-set_target_properties(shutter_libav PROPERTIES CXX_VISIBILITY_PRESET hidden)
-shutter_warnings(shutter_libav)
-add_dependencies(shutter_io shutter_libav)
-install(TARGETS shutter_libav LIBRARY DESTINATION lib/shutter)
+# OpenImageIO, loaded on the first image read or written (io/image_codec.h says why), and
+# FFmpeg's libav*, on the first video (io/video_library.h).
+shutter_plugin(oiio oiio_plugin PkgConfig::OIIO)
+shutter_plugin(libav libav_plugin PkgConfig::LIBAV)
 
 # Everything, for the tests, benchmarks and fuzzer.
 add_library(shutter_lib INTERFACE)
