@@ -6,6 +6,12 @@
 # --alternatives, vector blur and TAA against supersampling, a few minutes, for
 # docs/alternatives.md)
 set -euo pipefail
+case "${1:-}" in
+  "" | --full | --against-cycles | --alternatives) ;;
+  # Anything else would go to the default matrix's files and overwrite them.
+  *) echo "scripts/bench.sh: no mode $1 (--full, --against-cycles or --alternatives; the other" \
+       "benches write their tables with shutter bench, see its --help)" >&2; exit 2 ;;
+esac
 cd "$(dirname "$0")/.."
 scripts/deps.sh
 scripts/build.sh >/dev/null
