@@ -96,7 +96,6 @@ class SampleSummary {
   }
 
   std::size_t count() const { return luminance_.count(); }
-  const LuminanceMoments& luminance() const { return luminance_; }
   bool needs_refinement(const RefinementCriteria& criteria) const;
 
  private:
