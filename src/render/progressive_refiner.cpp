@@ -274,7 +274,7 @@ void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, I
     auto wants = [&](int x, int y, std::size_t have) -> std::size_t {
       if (!refine_[index(x, y)] || have >= most_) return 0;
       if (criteria.variance && have >= fewest_for_variance &&
-          state(x, y).luminance.standard_error() <= criteria.variance_threshold) {
+          !(state(x, y).luminance.standard_error() > criteria.variance_threshold)) {
         return 0;
       }
       return std::min(most_, std::max(have + 1, 2 * have));
