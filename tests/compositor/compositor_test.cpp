@@ -144,13 +144,20 @@ TEST(CompositorFiles, TheBeautyIsTheSameWithOrWithoutPasses) {
 
 bool have_blender() { return testing::run_command("command -v blender").status == 0; }
 
-// Blender's compositor on a shutter file: tests/blender/composite_passes.py.
+// Blender's compositor on a shutter file: tests/blender/composite_passes.py. Blender 3.4.1
+// itself now and then dies of a segmentation fault while compositing (once in a CI run, with
+// an empty backtrace, in its Vector Blur node, on a file that it composited in every other
+// run): a run killed by a signal is tried again, three runs in all, and any other failure
+// fails at once.
 void composite_in_blender(const std::string& file, const testing::TempDir& out) {
-  const auto r = testing::run_command(
-      "blender -b --factory-startup --python " +
-      testing::source_path("tests/blender/composite_passes.py") + " -- " + file + " " +
-      std::to_string(width) + " " + std::to_string(height) + " wheel0/spokes " +
-      out.path().string());
+  const std::string command = "blender -b --factory-startup --python " +
+                              testing::source_path("tests/blender/composite_passes.py") + " -- " +
+                              file + " " + std::to_string(width) + " " +
+                              std::to_string(height) + " wheel0/spokes " + out.path().string();
+  testing::CommandResult r;
+  for (int run = 0; run < 3 && (run == 0 || r.status > 128); ++run) {
+    r = testing::run_command(command);
+  }
   ASSERT_EQ(r.status, 0) << r.output;
 }
 
