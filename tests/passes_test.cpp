@@ -179,8 +179,10 @@ TEST(Passes, SlidingFenceVectorsAreItsVelocity) {
   fence.velocity = 0.6;
   scene.add(fence);
   const double pixels_per_unit = 36 / 2.4, expected = 0.6 / 24 * pixels_per_unit;
-  for (const Shutter& shutter : {Shutter::from_angle(0), Shutter::from_angle(360)}) {
-    const RenderedFrame out = render_passes(scene, 3, {.shutter = shutter});
+  for (const auto& [integrator, shutter] :
+       {std::pair{"pattern", Shutter::from_angle(0)}, std::pair{"pattern", Shutter::from_angle(360)},
+        std::pair{"adaptive", Shutter::from_angle(360)}}) {
+    const RenderedFrame out = render_passes(scene, 3, {.integrator = integrator, .shutter = shutter});
     int pickets = 0;
     for (std::size_t i = 0; i < out.passes.vectors.size(); ++i) {
       const MotionVector& v = out.passes.vectors[i];
@@ -202,13 +204,23 @@ TEST(Passes, SlidingFenceVectorsAreItsVelocity) {
 // A point of a wheel turning θ a frame moves along the chord (R(θ) − I)(p − c) to the next
 // frame and (R(−θ) − I)(p − c) from the previous one. Each sample's vectors start where it saw
 // the surface, so whatever the shutter a pixel seen whole by the wheel has the chords of its
-// samples' mean position, the pixel's centre, +v up.
+// samples' mean position, the pixel's centre, +v up. The progressive refiner's pixels that
+// do not refine have only their 4 initial Sobol' points, whose mean lies within 1/8 pixel of
+// the centre along each axis, and the chord's matrix has norm 2 sin(θ/2) = 0.77: within 0.14.
 TEST(Passes, TurningWheelVectorsAreItsChords) {
   const double speed = 3;  // rev/s: 45° a frame
   const Scene scene = coloured_wheel(speed);
   const double theta = 2 * std::numbers::pi * speed / 24;
-  for (const Shutter& shutter : {Shutter::from_angle(0), Shutter::from_angle(180)}) {
-    const RenderedFrame out = render_passes(scene, 2, {.spp = 256, .shutter = shutter});
+  struct Case {
+    const char* integrator;
+    Shutter shutter;
+    double tolerance;
+  };
+  for (const Case& c : {Case{"pattern", Shutter::from_angle(0), 0.02},
+                        Case{"pattern", Shutter::from_angle(180), 0.02},
+                        Case{"adaptive", Shutter::from_angle(180), 0.14}}) {
+    const RenderedFrame out =
+        render_passes(scene, 2, {.integrator = c.integrator, .spp = 256, .shutter = c.shutter});
     int checked = 0;
     for (int y = 0; y < 54; ++y) {
       for (int x = 0; x < 96; ++x) {
@@ -219,11 +231,11 @@ TEST(Passes, TurningWheelVectorsAreItsChords) {
         const MotionVector& v = out.passes.vectors[i];
         const double rx = x + 0.5 - 48, ry = 27 - (y + 0.5);  // from the centre, +y up
         for (const double sign : {1.0, -1.0}) {
-          const double c = std::cos(sign * theta), s = std::sin(sign * theta);
+          const double cos = std::cos(sign * theta), sin = std::sin(sign * theta);
           const float u = sign > 0 ? v.forward_u : v.backward_u;
           const float w = sign > 0 ? v.forward_v : v.backward_v;
-          EXPECT_NEAR(u, (c - 1) * rx - s * ry, 0.02) << x << "," << y;
-          EXPECT_NEAR(w, s * rx + (c - 1) * ry, 0.02) << x << "," << y;
+          EXPECT_NEAR(u, (cos - 1) * rx - sin * ry, c.tolerance) << x << "," << y;
+          EXPECT_NEAR(w, sin * rx + (cos - 1) * ry, c.tolerance) << x << "," << y;
         }
         ++checked;
       }
@@ -253,18 +265,15 @@ TEST(Passes, SampleCountsAreWhatWasTraced) {
 
 TEST(Passes, DepthIsTheNearestSurfaceAndTheSkyIsFar) {
   const Scene scene = coloured_wheel(3);
-  const RenderedFrame out = render_passes(scene, 2, {.passes = {.depth = true}});
-  EXPECT_EQ(out.passes.depth.front(), sky_depth);  // a corner, outside the wheel
-  EXPECT_FLOAT_EQ(out.passes.depth[27 * 96 + 48], Camera::orthographic_start_z);  // the hub, z = 0
+  for (const char* integrator : {"pattern", "adaptive"}) {
+    const RenderedFrame out =
+        render_passes(scene, 2, {.integrator = integrator, .passes = {.depth = true}});
+    EXPECT_EQ(out.passes.depth.front(), sky_depth);  // a corner, outside the wheel
+    EXPECT_FLOAT_EQ(out.passes.depth[27 * 96 + 48], Camera::orthographic_start_z);  // the hub
+  }
 }
 
-TEST(Passes, AreBitIdenticalForAnyThreadCount) {
-  const Scene scene = coloured_wheel(3);
-  auto passes = [&](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    return render_passes(scene, 2, {}).passes;
-  };
-  const FramePasses one = passes(1), two = passes(2);
+void expect_same_passes(const FramePasses& one, const FramePasses& two) {
   ASSERT_EQ(one.mattes.size(), two.mattes.size());
   for (std::size_t i = 0; i < one.mattes.size(); ++i) {
     for (int k = 0; k < matte_ranks; ++k) {
@@ -273,6 +282,19 @@ TEST(Passes, AreBitIdenticalForAnyThreadCount) {
     }
     EXPECT_EQ(one.vectors[i].forward_u, two.vectors[i].forward_u);
     EXPECT_EQ(one.vectors[i].backward_v, two.vectors[i].backward_v);
+    EXPECT_EQ(one.depth[i], two.depth[i]);
+    EXPECT_EQ(one.samples[i], two.samples[i]);
+  }
+}
+
+TEST(Passes, AreBitIdenticalForAnyThreadCount) {
+  const Scene scene = coloured_wheel(3);
+  for (const char* integrator : {"pattern", "adaptive"}) {
+    auto passes = [&](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      return render_passes(scene, 2, {.integrator = integrator}).passes;
+    };
+    expect_same_passes(passes(1), passes(2));
   }
 }
 
@@ -294,9 +316,8 @@ TEST(Passes, IntegratorsRefuseThePassesTheyCannotWriteWithTheReason) {
                      .passes = {.cryptomatte = true}})
                 .find("lattice corners"),
             std::string::npos);
-  EXPECT_NE(refusal({.integrator = "adaptive", .passes = {.vectors = true}}).find("vectors"),
-            std::string::npos);
   EXPECT_EQ(refusal({.integrator = "exact", .passes = {.cryptomatte = true}}), "");
+  EXPECT_EQ(refusal({.integrator = "adaptive"}), "");  // the progressive refiner writes them all
 }
 
 TEST(Passes, CommandRefusesThemForAVideoOrAnUnknownName) {

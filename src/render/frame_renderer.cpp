@@ -6,7 +6,6 @@
 
 #include "core/hash.h"
 #include "filter/positive_lobe.h"
-#include "render/motion_vectors.h"
 #include "render/pixel_passes.h"
 #include "render/tile_loop.h"
 #include "sampling/pattern_factory.h"
@@ -28,6 +27,7 @@ FrameRenderer::FrameRenderer(const SceneGeometry& geometry, const Pattern& patte
       settings_(settings),
       camera_(geometry.scene().camera, settings.width, settings.height),
       follows_motion_(pattern.traits().follows_motion && !settings.shutter.instantaneous()),
+      pass_writer_(settings_.passes, camera_, geometry.parts(), geometry.scene().frame_duration()),
       matte_names_(matte_names(geometry.parts())) {
   check_point_count(pattern, static_cast<std::size_t>(settings.samples_per_pixel), "--spp");
 }
@@ -59,40 +59,6 @@ RenderedFrame FrameRenderer::render_frame(std::int64_t frame, FrameStats* stats)
   return out;
 }
 
-inline void FrameRenderer::add_to_passes(const TracedFrame& traced, const Part& part,
-                                  const RTCRayHit16& rays, int lane, double w,
-                                  PixelPassSums& sums) const {
-  const PassSet& passes = settings_.passes;
-  if (passes.vectors || passes.depth) {
-    const Vec3 hit = traced.tracer().hit_point(rays, lane);
-    const double seen_at = traced.tracer().seen_at(rays, lane);
-    if (passes.depth) sums.add_depth(static_cast<float>(camera_.view_depth(hit, seen_at)));
-    if (passes.vectors) {
-      sums.add(part.object_id, w, hit, seen_at);
-      return;
-    }
-  }
-  sums.add(part.object_id, w);
-}
-
-void FrameRenderer::write_passes(const PixelPassSums& sums, double weight, double positive_weight,
-                                 bool positive_only, std::size_t samples, std::size_t index,
-                                 FramePasses& passes) const {
-  if (!passes.vectors.empty()) {
-    const double interval = geometry_.scene().frame_duration();
-    passes.vectors[index] = sums.vector(
-        weight, positive_weight, positive_only,
-        [&](std::uint32_t object, const Vec3& point, double time) {
-          return sample_motion(camera_, geometry_.parts()[object - 1], point, time, interval);
-        });
-  }
-  if (!passes.mattes.empty()) {
-    sums.rank_mattes(weight, positive_weight, positive_only, passes.mattes[index]);
-  }
-  if (!passes.samples.empty()) passes.samples[index] = static_cast<float>(samples);
-  if (!passes.depth.empty()) passes.depth[index] = sums.nearest();
-}
-
 void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionField* motion,
                                   std::int64_t frame, int bx, int by, SamplePoint* lane_points,
                                   RenderedFrame& out, TileCounters& counters) const {
@@ -112,7 +78,7 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
   // Taken once: every use of a thread_local goes through its initialisation check.
   PixelPassSums* const pass_sums = thread_sums;
   // The sample count is known without looking at the samples.
-  const bool per_sample = passes.vectors || passes.cryptomatte || passes.depth;
+  const bool per_sample = pass_writer_.per_sample();
   if (per_sample) {
     for (int lane = 0; lane < packet_size; ++lane) pass_sums[lane].clear();
   }
@@ -172,7 +138,11 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
       sum[lane][2] += w * c.b;
       weight[lane] += w;
       if (negative_share > 0) lobes[lane].add(c, w);
-      if (per_sample && part) add_to_passes(traced, *part, rays, lane, w, pass_sums[lane]);
+      if (per_sample && part) {
+        pass_writer_.add(pass_sums[lane], part->object_id, w, [&] {
+          return SampleHit{traced.tracer().hit_point(rays, lane), traced.tracer().seen_at(rays, lane)};
+        });
+      }
     }
   }
   Image& image = out.beauty;
@@ -182,8 +152,8 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
     if (passes.any()) {
       const bool positive_only = negative_share > 0 &&
                                  takes_positive_lobe(weight[lane], lobes[lane], negative_share);
-      write_passes(pass_sums[lane], weight[lane], lobes[lane].weight, positive_only, placed[lane],
-                   static_cast<std::size_t>(py) * width + px, out.passes);
+      pass_writer_.write(pass_sums[lane], weight[lane], lobes[lane].weight, positive_only,
+                         placed[lane], static_cast<std::size_t>(py) * width + px, out.passes);
     }
     if (negative_share > 0) {
       image.at(px, py) = guarded_estimate(sum[lane], weight[lane], lobes[lane], negative_share)

@@ -8,6 +8,7 @@
 #include "filter/shutter.h"
 #include "render/frame_integrator.h"
 #include "render/pixel_motion_field.h"
+#include "render/pixel_pass_writer.h"
 #include "render/pixel_passes.h"
 #include "render/scene_geometry.h"
 #include "render/traced_frame.h"
@@ -40,14 +41,6 @@ class FrameRenderer final : public FrameIntegrator {
   const RenderSettings& settings() const { return settings_; }
 
  private:
-  // What lane `lane` of a traced packet, which hit `part`, adds at filter weight w to its
-  // pixel's passes (the sky adds only weight, which the beauty's sums hold).
-  void add_to_passes(const TracedFrame& traced, const Part& part, const RTCRayHit16& rays,
-                     int lane, double w, PixelPassSums& sums) const;
-  // A finished pixel's passes into the frame's, at `index`.
-  void write_passes(const PixelPassSums& sums, double weight, double positive_weight,
-                    bool positive_only, std::size_t samples, std::size_t index,
-                    FramePasses& passes) const;
   // One 4x4 block of pixels from (bx, by): its points, traced as one packet per sample index,
   // filtered into the image.
   void render_packet(const TracedFrame& traced, const PixelMotionField* motion, std::int64_t frame,
@@ -60,6 +53,7 @@ class FrameRenderer final : public FrameIntegrator {
   RenderSettings settings_;
   Camera camera_;
   bool follows_motion_;  // whether each pixel's points follow its motion (--space-time motion)
+  PixelPassWriter pass_writer_;
   std::shared_ptr<const std::vector<std::string>> matte_names_;
 };
 

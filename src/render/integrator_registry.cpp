@@ -57,13 +57,7 @@ const NamedTable<IntegratorEntry>& refiners() {
        {.name = "progressive",
         .help = "more points of each pixel's progressive pattern where needed",
         .unsupported = supports_everything,
-        .passes_unsupported =
-            [](const IntegratorSetup& s) {
-              return passes_beyond(s, {.cryptomatte = true, .samples = true},
-                                   "its rounds trace many pixels' samples together and keep "
-                                   "what each sample saw, not where or when it hit; "
-                                   "--integrator pattern writes them");
-            },
+        .passes_unsupported = supports_everything,
         .make =
             [](const IntegratorSetup& s) {
               return std::make_unique<ProgressiveRefiner>(s.geometry, s.pattern, s.filter,

@@ -58,8 +58,10 @@ class PacketTracer {
         rolling_(camera.rolling() && span.close > span.open),
         origin_(ray_origin(scene, camera)) {}
 
-  // samples.size() <= packet_size; values receives one value per sample.
-  void trace(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
+  // samples.size() <= packet_size; values receives one value per sample, and `hits`, unless
+  // empty, where and when each sample that saw a surface hit it (the sky's are left as they are).
+  void trace(std::span<const FilmSample> samples, std::span<SampleValue> values,
+             std::span<SampleHit> hits = {}) const;
 
   // Writes the ray of film sample s into lane `lane` of a packet: what trace() sends, and
   // what the bare benchmark loop prepares in advance. Inline: it runs once per sample.
@@ -104,7 +106,8 @@ class PacketTracer {
 
   // Any number of samples, in consecutive packets: callers order them so that neighbours in
   // the list are neighbours on the film.
-  void trace_all(std::span<const FilmSample> samples, std::span<SampleValue> values) const;
+  void trace_all(std::span<const FilmSample> samples, std::span<SampleValue> values,
+                 std::span<SampleHit> hits = {}) const;
 
  private:
   // Where in the open interval a sample looks, after the shutter's shape: both the camera

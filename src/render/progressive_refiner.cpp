@@ -11,6 +11,7 @@
 #include "core/hash.h"
 #include "filter/positive_lobe.h"
 #include "render/part.h"
+#include "render/pixel_pass_writer.h"
 #include "render/pixel_passes.h"
 #include "render/refinement_criteria.h"
 #include "render/tile_loop.h"
@@ -27,14 +28,14 @@ struct ProgressivePixel {
   SampleSummary summary;       // of its initial samples: what the choice of refining reads
   LuminanceMoments luminance;  // of all its samples: what the variance criterion stops on
   int count = 0;
-  PixelPassSums mattes;  // only for the Cryptomatte pass
+  PixelPassSums passes;  // only for the passes sums are kept for (PixelPassWriter)
 
-  // A fresh pixel that keeps its mattes' storage: the states are reused frame after frame.
+  // A fresh pixel that keeps its passes' storage: the states are reused frame after frame.
   void reset() {
-    PixelPassSums kept = std::move(mattes);
+    PixelPassSums kept = std::move(passes);
     kept.clear();
     *this = ProgressivePixel{};
-    mattes = std::move(kept);
+    passes = std::move(kept);
   }
 };
 
@@ -56,6 +57,7 @@ struct TileBuffers {
   std::vector<FilmSample> film;
   std::vector<double> weights;  // the filter's at each sample's offset; empty for a flat one
   std::vector<SampleValue> values;
+  std::vector<SampleHit> hits;  // only for the passes that need them
 };
 
 }  // namespace
@@ -73,9 +75,11 @@ namespace {
 class ProgressiveFrame {
  public:
   ProgressiveFrame(const ProgressiveRefiner::Config& config, const PacketTracer& tracer,
-                   std::int64_t frame, ProgressiveScratch& scratch)
+                   const PixelPassWriter& pass_writer, std::int64_t frame,
+                   ProgressiveScratch& scratch)
       : c_(config),
         tracer_(tracer),
+        pass_writer_(pass_writer),
         frame_(frame),
         width_(config.settings.width),
         height_(config.settings.height),
@@ -84,7 +88,8 @@ class ProgressiveFrame {
         support_(2.0 * config.filter.radius()),
         plain_mean_(config.filter.uniform()),
         negative_share_(config.filter.negative_share()),
-        mattes_(config.settings.passes.cryptomatte),
+        per_sample_passes_(pass_writer.per_sample()),
+        hits_(pass_writer.needs_hits()),
         pixels_(scratch.pixels),
         buffers_(scratch.buffers) {
     pixels_.resize(static_cast<std::size_t>(width_) * height_);  // reset tile by tile
@@ -121,19 +126,21 @@ class ProgressiveFrame {
   // set, and all of them go out together, in packets, in pixel order. Returns how many.
   template <class Wants>
   std::size_t round(const TileRect& tile, TileBuffers& b, TileCounters& counters, Wants&& wants);
-  // A pixel's samples of one round, each of filter weight weights[k] (1 where null), in order.
+  // A pixel's samples of one round, each of filter weight weights[k] (1 where null) and hit
+  // hits[k] (null unless the passes need hits), in order.
   void add_samples(std::span<const SampleValue> values, const double* weights,
-                   ProgressivePixel& s) const;
+                   const SampleHit* hits, ProgressivePixel& s) const;
 
   const ProgressiveRefiner::Config& c_;
   const PacketTracer& tracer_;
+  const PixelPassWriter& pass_writer_;
   std::int64_t frame_;
   int width_, height_;
   std::size_t initial_, most_;
   double support_;
   bool plain_mean_;
   double negative_share_;
-  bool mattes_;
+  bool per_sample_passes_, hits_;
   std::vector<ProgressivePixel>& pixels_;
   std::vector<char> refine_;
   tbb::enumerable_thread_specific<TileBuffers>& buffers_;
@@ -175,11 +182,13 @@ std::size_t ProgressiveFrame::round(const TileRect& tile, TileBuffers& b, TileCo
     }
   }
   b.values.resize(b.film.size());
-  tracer_.trace_all(b.film, b.values);
+  b.hits.resize(hits_ ? b.film.size() : 0);
+  tracer_.trace_all(b.film, b.values, b.hits);
   std::size_t first = 0;
   for (const TileBuffers::Growth& g : b.growing) {
     const std::size_t n = g.want - g.have;
-    add_samples({&b.values[first], n}, plain_mean_ ? nullptr : &b.weights[first], state(g.x, g.y));
+    add_samples({&b.values[first], n}, plain_mean_ ? nullptr : &b.weights[first],
+                hits_ ? &b.hits[first] : nullptr, state(g.x, g.y));
     first += n;
   }
   counters.samples += b.film.size();
@@ -189,7 +198,7 @@ std::size_t ProgressiveFrame::round(const TileRect& tile, TileBuffers& b, TileCo
 // The running sums are kept in locals over the pixel's run: updated in place, each sample's
 // sums would wait on the store of the one before. Same order of additions, same results.
 void ProgressiveFrame::add_samples(std::span<const SampleValue> values, const double* weights,
-                                   ProgressivePixel& s) const {
+                                   const SampleHit* hits, ProgressivePixel& s) const {
   double sum[3] = {s.sum[0], s.sum[1], s.sum[2]};
   double weight = s.weight;
   LuminanceMoments luminance = s.luminance;
@@ -204,7 +213,9 @@ void ProgressiveFrame::add_samples(std::span<const SampleValue> values, const do
     if (negative_share_ > 0) s.lobe.add(v.color, w);
     luminance.add(v.color);
     if (initial) s.summary.add(v);
-    if (mattes_ && v.object != 0) s.mattes.add(v.object, w);
+    if (per_sample_passes_ && v.object != 0) {
+      pass_writer_.add(s.passes, v.object, w, [&] { return hits[k]; });
+    }
   }
   std::copy(std::begin(sum), std::end(sum), s.sum);
   s.weight = weight;
@@ -267,7 +278,7 @@ void ProgressiveFrame::choose_refining_pixels() {
 // lowers (docs/adaptive.md).
 void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, Image* map) {
   Image& image = out.beauty;
-  std::vector<float>& samples = out.passes.samples;
+  const bool any_pass = c_.settings.passes.any();
   const RefinementCriteria& criteria = c_.adaptive.criteria;
   const Color background = c_.geometry.scene().background;
   for_each_tile(grid(), meter, [&](const TileRect& tile, TileCounters& counters) {
@@ -294,12 +305,11 @@ void ProgressiveFrame::refinement_phase(FrameMeter& meter, RenderedFrame& out, I
                                                 static_cast<float>(s.sum[2] / s.weight)}
                                         : background;
         }
-        if (!samples.empty()) samples[index(x, y)] = static_cast<float>(s.count);
-        if (mattes_) {
+        if (any_pass) {
           const bool positive_only =
               negative_share_ > 0 && takes_positive_lobe(s.weight, s.lobe, negative_share_);
-          s.mattes.rank_mattes(s.weight, s.lobe.weight, positive_only,
-                               out.passes.mattes[index(x, y)]);
+          pass_writer_.write(s.passes, s.weight, s.lobe.weight, positive_only,
+                             static_cast<std::size_t>(s.count), index(x, y), out.passes);
         }
         if (map) {
           const float depth = most_ > initial_
@@ -319,7 +329,9 @@ ProgressiveRefiner::ProgressiveRefiner(const SceneGeometry& geometry, const Patt
                                        const PixelFilter& filter, const RenderSettings& settings,
                                        const AdaptiveSettings& adaptive)
     : config_{geometry, pattern, filter, settings, adaptive},
-      camera_(geometry.scene().camera, settings.width, settings.height) {
+      camera_(geometry.scene().camera, settings.width, settings.height),
+      pass_writer_(config_.settings.passes, camera_, geometry.parts(),
+                   geometry.scene().frame_duration()) {
   if (!pattern.traits().progressive) {
     throw InputError(
         "--refiner progressive adds points to a pixel's set, which needs a "
@@ -342,7 +354,7 @@ RenderedFrame ProgressiveRefiner::render_frame(std::int64_t frame, FrameStats* s
   const RenderSettings& s = config_.settings;
   const TracedFrame traced(config_.geometry, camera_, s.shutter, frame, meter);
   const auto scratch = scratch_.take();
-  ProgressiveFrame work(config_, traced.tracer(), frame, *scratch);
+  ProgressiveFrame work(config_, traced.tracer(), pass_writer_, frame, *scratch);
   RenderedFrame out{.beauty = Image(s.width, s.height),
                     .passes = frame_passes(s.passes, s.width, s.height,
                                            matte_names(config_.geometry.parts()))};

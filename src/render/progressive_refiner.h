@@ -7,6 +7,7 @@
 #include "render/adaptive_settings.h"
 #include "render/frame_integrator.h"
 #include "render/frame_renderer.h"
+#include "render/pixel_pass_writer.h"
 #include "render/scene_geometry.h"
 #include "sampling/pattern.h"
 #include "scene/camera.h"
@@ -45,6 +46,7 @@ class ProgressiveRefiner final : public FrameIntegrator {
  private:
   Config config_;
   Camera camera_;
+  PixelPassWriter pass_writer_;
   // A frame's working memory, one per frame in flight: allocated afresh, it costs a page
   // fault per 4 KiB, a good part of a frame at low sample counts.
   mutable ScratchPool<ProgressiveScratch> scratch_;

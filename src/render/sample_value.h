@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "core/color.h"
+#include "core/vec3.h"
 
 namespace shutter {
 
@@ -13,6 +14,13 @@ struct SampleValue {
   std::uint32_t object = 0;
   std::uint32_t signature = 0;   // spoke index, picket index or checker parity
   std::uint32_t trace_hash = 0;  // object and signature combined
+};
+
+// Where and when a sample hit a surface (world space, seconds): what the vector and depth
+// passes follow from.
+struct SampleHit {
+  Vec3 point;
+  double time;
 };
 
 }  // namespace shutter
