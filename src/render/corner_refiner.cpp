@@ -140,9 +140,16 @@ class CornerTile {
   void trace_pending() {
     values_.resize(pending_.size());
     tracer_.trace_all(pending_, values_);
-    for (std::size_t i = 0; i < pending_.size(); ++i) {
+    // A point's instants are queued together, and go to it as one run.
+    for (std::size_t i = 0; i < pending_.size();) {
       const PendingInstant& at = pending_at_[i];
-      cache_.add(cache_.at(at.x, at.y), values_[i], {pending_[i].x, pending_[i].y, at.first_time});
+      std::size_t end = i + 1;
+      while (end < pending_.size() && pending_at_[end].x == at.x && pending_at_[end].y == at.y) {
+        ++end;
+      }
+      cache_.add(cache_.at(at.x, at.y), {&values_[i], end - i},
+                 {pending_[i].x, pending_[i].y, at.first_time});
+      i = end;
     }
     traced_ += pending_.size();
     pending_.clear();

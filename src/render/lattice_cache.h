@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/dcheck.h"
@@ -36,20 +37,24 @@ class LatticeCache {
   LatticePoint& at(int x, int y) { return points_[index(x, y)]; }
   const LatticePoint& at(int x, int y) const { return points_[index(x, y)]; }
 
-  // Adds a traced instant's sample to point p, which lies at `place`.
-  void add(LatticePoint& p, const SampleValue& v, const PointPlace& place) {
-    if (p.traced == 0) {
-      p.first = v;
-    } else {
+  // Adds a run of point p's traced instants, in order, to p, which lies at `place`. The sums
+  // are kept in a local over the run: updated in the store, each instant's would wait on the
+  // store of the one before. Same order of additions, same results.
+  void add(LatticePoint& p, std::span<const SampleValue> values, const PointPlace& place) {
+    std::size_t k = 0;
+    if (p.traced == 0) p.first = values[k++];
+    if (k < values.size()) {
       if (p.more == LatticePoint::one_instant) {
         p.more = static_cast<std::uint32_t>(instants_.size());
         PointInstants& more = instants_.emplace_back();
         more.place = place;
         more.add(p.first);
       }
-      instants_[p.more].add(v);
+      PointInstants sums = instants_[p.more];
+      for (; k < values.size(); ++k) sums.add(values[k]);
+      instants_[p.more] = sums;
     }
-    ++p.traced;
+    p.traced = static_cast<std::uint16_t>(p.traced + values.size());
   }
   // Where a point with more than one instant lies.
   const PointPlace& place(const LatticePoint& p) const {
