@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/huge_page_allocator.h"
 #include "filter/positive_lobe.h"
 #include "render/part.h"
 #include "render/pixel_pass_writer.h"
@@ -62,8 +63,11 @@ struct TileBuffers {
 
 }  // namespace
 
+// A few hundred bytes a pixel, all faulted in on a render's first frame: in huge pages.
+using PixelStates = std::vector<ProgressivePixel, HugePageAllocator<ProgressivePixel>>;
+
 struct ProgressiveScratch {
-  std::vector<ProgressivePixel> pixels;
+  PixelStates pixels;
   tbb::enumerable_thread_specific<TileBuffers> buffers;
 };
 
@@ -141,7 +145,7 @@ class ProgressiveFrame {
   bool plain_mean_;
   double negative_share_;
   bool per_sample_passes_, hits_;
-  std::vector<ProgressivePixel>& pixels_;
+  PixelStates& pixels_;
   std::vector<char> refine_;
   tbb::enumerable_thread_specific<TileBuffers>& buffers_;
 };
