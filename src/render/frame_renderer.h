@@ -36,6 +36,10 @@ class FrameRenderer final : public FrameIntegrator {
   FrameRenderer(const SceneGeometry& geometry, const Pattern& pattern, const PixelFilter& filter,
                 const RenderSettings& settings);
 
+  // Not copied: its pass writer refers to its own settings and camera.
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
   RenderedFrame render_frame(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
   const RenderSettings& settings() const { return settings_; }
