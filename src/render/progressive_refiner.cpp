@@ -27,7 +27,7 @@ struct ProgressivePixel {
   double weight = 0;
   PositiveLobe lobe;           // only for filters with negative lobes
   SampleSummary summary;       // of its initial samples: what the choice of refining reads
-  LuminanceMoments luminance;  // of all its samples: what the variance criterion stops on
+  LuminanceMoments luminance;  // of all its samples, for the variance criterion only
   int count = 0;
   PixelPassSums passes;  // only for the passes sums are kept for (PixelPassWriter)
 
@@ -92,6 +92,7 @@ class ProgressiveFrame {
         support_(2.0 * config.filter.radius()),
         plain_mean_(config.filter.uniform()),
         negative_share_(config.filter.negative_share()),
+        stops_on_variance_(config.adaptive.criteria.variance),
         per_sample_passes_(pass_writer.per_sample()),
         hits_(pass_writer.needs_hits()),
         pixels_(scratch.pixels),
@@ -144,6 +145,7 @@ class ProgressiveFrame {
   double support_;
   bool plain_mean_;
   double negative_share_;
+  bool stops_on_variance_;
   bool per_sample_passes_, hits_;
   PixelStates& pixels_;
   std::vector<char> refine_;
@@ -215,7 +217,7 @@ void ProgressiveFrame::add_samples(std::span<const SampleValue> values, const do
     sum[2] += w * v.color.b;
     weight += w;
     if (negative_share_ > 0) s.lobe.add(v.color, w);
-    luminance.add(v.color);
+    if (stops_on_variance_) luminance.add(v.color);
     if (initial) s.summary.add(v);
     if (per_sample_passes_ && v.object != 0) {
       pass_writer_.add(s.passes, v.object, w, [&] { return hits[k]; });
