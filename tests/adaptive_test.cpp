@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "objects/fence.h"
+#include "objects/scene_loader.h"
+#include "objects/wheel.h"
 #include "objects/checkerboard.h"
 #include "analysis/image_metrics.h"
 #include "core/error.h"
@@ -317,6 +319,33 @@ TEST(CornerRefiner, MissesBlurredThinPicketsAsTheirSweptWidthPredicts) {
   // One instant a point looks at each column's points once each, and misses more.
   EXPECT_GT(missed({.max_level = 3, .max_instants = 1}), in_space_time);
   EXPECT_EQ(missed({.max_level = 3, .min_level = 2}), 0.0);
+}
+
+// The lattice runs through pixel corners, and so do the edges of the wagon wheel's hub, a
+// triangle fan centred on one: Embree's fast traversal let rays exactly on those edges miss
+// both triangles, lines of background across the hub. Every pixel wholly inside the hub must
+// be the hub's colour.
+TEST(CornerRefiner, SeesNoCracksWhereItsLatticeRunsAlongSharedMeshEdges) {
+  constexpr int width = 128, height = 72;
+  Scene scene = load_scene(testing::source_path("scenes/wagon_wheel.toml"));
+  scene.camera.width = width;
+  scene.camera.height = height;
+  const auto& wheel = scene.object<Wheel>(0);
+  const auto& view = std::get<OrthographicProjection>(scene.camera.projection);
+  const double hub_pixels = wheel.hub_radius * height / view.height;
+  const Image image = render_corners(scene, {.max_level = 3}).image;
+  int inside = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      // The pixel's farthest corner from the centre, itself a pixel corner.
+      const double dx = std::max(std::abs(x - width / 2), std::abs(x + 1 - width / 2));
+      const double dy = std::max(std::abs(y - height / 2), std::abs(y + 1 - height / 2));
+      if (std::hypot(dx, dy) > hub_pixels - 0.5) continue;
+      ++inside;
+      EXPECT_EQ(image.at(x, y).r, wheel.hub_color.r) << "pixel " << x << ", " << y;
+    }
+  }
+  EXPECT_GE(inside, 30);
 }
 
 // Under an instantaneous shutter an instant is an instant: every point takes one, and the

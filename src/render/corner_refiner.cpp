@@ -295,7 +295,9 @@ CornerRefiner::CornerRefiner(const SceneGeometry& geometry, const RenderSettings
 
 RenderedFrame CornerRefiner::render_frame(std::int64_t frame, FrameStats* stats) const {
   FrameMeter meter;
-  const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter);
+  // Lattice positions lie on pixel corners, as meshes' edges often do.
+  const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter,
+                           Traversal::Watertight);
   const CornerLattice lattice(adaptive_, settings_.seed, frame);
   // An instant is an instant however often it is looked at.
   const int max_instants = settings_.shutter.instantaneous() ? 1 : adaptive_.max_instants;

@@ -5,11 +5,13 @@
 
 namespace shutter {
 
-FrameScene::FrameScene(const SceneGeometry& geometry, double open, double close)
+FrameScene::FrameScene(const SceneGeometry& geometry, double open, double close,
+                       Traversal traversal)
     : geometry_(geometry),
       parts_(geometry.parts()),
       background_(geometry.scene().background),
       scene_(rtcNewScene(geometry.device().get())) {
+  if (traversal == Traversal::Watertight) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   for (const auto& s : geometry.static_geometry()) {
     rtcAttachGeometryByID(scene_, s.geometry, static_cast<unsigned>(part_of_geometry_.size()));
     part_of_geometry_.push_back(s.part);

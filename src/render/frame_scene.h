@@ -9,13 +9,22 @@
 
 namespace shutter {
 
+// How Embree traverses a frame's scene. Fast is its default. Watertight (Embree's robust mode)
+// does not let a ray that passes exactly through an edge shared by two triangles miss both:
+// what a sampler whose positions lie on a lattice through pixel corners needs, since meshes'
+// vertices and edges lie there too (a hub's triangle fan centred on a pixel corner shows as
+// lines of background across the hub otherwise). It costs a few per cent, which samplers at
+// random positions, that meet an edge exactly with probability zero, need not pay.
+enum class Traversal { Fast, Watertight };
+
 // The scene as Embree sees it during one frame's shutter interval [open, close] (seconds):
 // ray time 0 is the opening, 1 the closing. The render's static meshes, plus whatever each
 // object moves in the interval, as instances with motion steps. Building one takes well
 // under a millisecond, so every frame gets its own.
 class FrameScene {
  public:
-  FrameScene(const SceneGeometry& geometry, double open, double close);
+  FrameScene(const SceneGeometry& geometry, double open, double close,
+             Traversal traversal = Traversal::Fast);
   ~FrameScene();
   FrameScene(const FrameScene&) = delete;
   FrameScene& operator=(const FrameScene&) = delete;

@@ -17,10 +17,10 @@ namespace shutter {
 class TracedFrame {
  public:
   TracedFrame(const SceneGeometry& geometry, const Camera& camera, const Shutter& shutter,
-              std::int64_t frame, FrameMeter& meter)
+              std::int64_t frame, FrameMeter& meter, Traversal traversal = Traversal::Fast)
       : exposure_(shutter.interval_of(frame, geometry.scene().frame_duration())),
         span_(shutter.span_of(frame, geometry.scene().frame_duration(), camera.readout_skew())),
-        scene_(geometry, span_.open, span_.close),
+        scene_(geometry, span_.open, span_.close, traversal),
         tracer_(scene_, camera, shutter, exposure_, span_, geometry.scene().frame_duration()) {
     meter.scene_built();
   }
