@@ -27,9 +27,8 @@ std::set<long> strata_of_block(const CornerLattice& lattice, bool centres, long 
   return seen;
 }
 
-// docs/adaptive.md, In space-time: neighbours on the film look at well-separated times. The
-// first digits come from a table, the rest from the chain of hashes: blocks up to 2^7 points a
-// side cover both, aligned anywhere on the film.
+// docs/adaptive.md, In space-time: neighbours on the film look at well-separated times, in
+// blocks of every size, aligned anywhere on the film.
 TEST(CornerLattice, EveryAlignedBlockOfALevelsPointsFillsAsManyStrataOfTheShutter) {
   const CornerLattice lattice({.max_level = 3}, /*seed=*/7, /*frame=*/12);
   for (bool centres : {false, true}) {

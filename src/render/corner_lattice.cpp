@@ -1,6 +1,7 @@
 #include "render/corner_lattice.h"
 
 #include "core/hash.h"
+#include "sampling/owen_scramble.h"
 #include "sampling/radical_inverse.h"
 
 namespace shutter {
@@ -18,8 +19,7 @@ CornerLattice::CornerLattice(const AdaptiveSettings& a, std::uint64_t seed, std:
       max_level_(a.max_level),
       initial_level_(a.min_level),
       jitter_(a.jitter_initial),
-      key_(hash_combine(mix64(seed ^ 0x5bd1e9955bd1e995ULL), static_cast<std::uint64_t>(frame))),
-      scramble_table_(scramble_table()) {}
+      key_(hash_combine(mix64(seed ^ 0x5bd1e9955bd1e995ULL), static_cast<std::uint64_t>(frame))) {}
 
 FilmSample CornerLattice::at(long X, long Y) const {
   // The level at which the point is first sampled, as a square corner or a centre, and its
@@ -54,64 +54,27 @@ double CornerLattice::instant(double first, std::uint32_t k) {
 
 namespace {
 
-constexpr int scramble_digits = 10;
-constexpr std::uint8_t digit_permutations[24][4] = {
-    {0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 1, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {0, 3, 2, 1},
-    {1, 0, 2, 3}, {1, 0, 3, 2}, {1, 2, 0, 3}, {1, 2, 3, 0}, {1, 3, 0, 2}, {1, 3, 2, 0},
-    {2, 0, 1, 3}, {2, 0, 3, 1}, {2, 1, 0, 3}, {2, 1, 3, 0}, {2, 3, 0, 1}, {2, 3, 1, 0},
-    {3, 0, 1, 2}, {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 1, 2, 0}, {3, 2, 0, 1}, {3, 2, 1, 0}};
-
-// Digit k of the Morton index of (i, j).
-unsigned morton_digit(std::uint64_t i, std::uint64_t j, int k) {
-  return static_cast<unsigned>(((i >> k) & 1) | (((j >> k) & 1) << 1));
+// The bits of v spread to the even positions: half of a Morton index.
+std::uint64_t spread_bits(std::uint64_t v) {
+  v &= 0xffffffffULL;
+  v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
+  v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
+  v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
+  v = (v | (v << 2)) & 0x3333333333333333ULL;
+  return (v | (v << 1)) & 0x5555555555555555ULL;
 }
 
 }  // namespace
 
-unsigned CornerLattice::ScrambleState::permutation() const {
-  return static_cast<unsigned>(mix64(prefix) % 24);
-}
-
-CornerLattice::ScrambleState CornerLattice::ScrambleState::after(unsigned permutation,
-                                                                 unsigned digit) const {
-  const unsigned scrambled = digit_permutations[permutation][digit];
-  return {hash_combine(prefix, scrambled), strata * 4 + scrambled};
-}
-
-std::vector<CornerLattice::ScrambleState> CornerLattice::scramble_table() const {
-  // Two keys a level (corners, centres), for the levels a point can be born at and the one
-  // past them that at() gives a position that is neither.
-  const int keys = 2 * (max_level_ + 2);
-  std::vector<ScrambleState> table(static_cast<std::size_t>(keys) * table_size);
-  for (int q = 0; q < keys; ++q) {
-    ScrambleState* states = &table[static_cast<std::size_t>(q) * table_size];
-    states[0] = {hash_combine(key_, static_cast<std::uint64_t>(q)), 0};
-    // After d digits, state p holds digits 0..d-1 in its low 2d bits; digit d extends it, in
-    // place: extending p writes p itself and states past the first 4^d.
-    for (int d = 0, count = 1; d < table_digits; ++d, count *= 4) {
-      for (int p = 0; p < count; ++p) {
-        const ScrambleState from = states[p];
-        const unsigned permutation = from.permutation();
-        for (unsigned digit = 0; digit < 4; ++digit) {
-          states[p + digit * count] = from.after(permutation, digit);
-        }
-      }
-    }
-  }
-  return table;
-}
-
 double CornerLattice::stratified_time(std::uint64_t i, std::uint64_t j, int key_index) const {
-  unsigned first_digits = 0;
-  for (int k = 0; k < table_digits; ++k) first_digits |= morton_digit(i, j, k) << (2 * k);
-  ScrambleState s =
-      scramble_table_[static_cast<std::size_t>(key_index) * table_size + first_digits];
-  for (int k = table_digits; k < scramble_digits; ++k) {
-    s = s.after(s.permutation(), morton_digit(i, j, k));
-  }
-  const double within = unit_interval(mix64(s.prefix));
-  return (static_cast<double>(s.strata) + within) /
-         static_cast<double>(1u << (2 * scramble_digits));
+  // Base-4 digit k of the Morton index is bits 2k and 2k+1, so its radical inverse in base 4
+  // is its bits reversed, and a nested scrambling in base 2 is one in base 4. Its lowest 32
+  // bits make the time; the rest, points 2^16 positions apart, choose the scrambling.
+  const std::uint64_t morton = spread_bits(i) | (spread_bits(j) << 1);
+  const auto seed = static_cast<std::uint32_t>(
+      hash_combine(hash_combine(key_, static_cast<std::uint64_t>(key_index)), morton >> 32));
+  const auto low = static_cast<std::uint32_t>(morton);
+  return unit_from_bits(owen_scramble(reverse_bits(low), seed));
 }
 
 }  // namespace shutter

@@ -4,6 +4,7 @@
 
 #include "core/hash.h"
 #include "core/split_mix64.h"
+#include "sampling/owen_scramble.h"
 #include "sampling/radical_inverse.h"
 
 namespace shutter {
@@ -29,17 +30,6 @@ constexpr SobolMatrix sobol_matrix(int s, std::uint32_t a, std::array<std::uint3
 
 constexpr SobolMatrix dimension1 = sobol_matrix(1, 0, {1, 0});  // x + 1
 constexpr SobolMatrix dimension2 = sobol_matrix(2, 1, {1, 3});  // x² + x + 1
-
-// Burley's hash-based Owen scrambling: a Laine–Karras permutation of the bit-reversed value
-// (so each bit is flipped depending only on the bits above it), reversed back.
-constexpr std::uint32_t owen_scramble(std::uint32_t bits, std::uint32_t seed) {
-  std::uint32_t x = reverse_bits(bits) + seed;
-  x ^= x * 0x6c50b47cu;
-  x ^= x * 0xb82f1e52u;
-  x ^= x * 0xc7afe638u;
-  x ^= x * 0x8d22f6e6u;
-  return reverse_bits(x);
-}
 
 // A coordinate made of 32 fraction bits is exact in a double, and so is the way back.
 std::uint32_t bits_of(double v) {
