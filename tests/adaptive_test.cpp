@@ -474,9 +474,9 @@ TEST(AdaptiveCommand, WritesRefinementMapsAndCountsAndRefusesWhatItCannotDo) {
   std::ifstream stats(dir / "stats.json");
   const std::string text((std::istreambuf_iterator<char>(stats)), {});
   // Possible: every lattice position at level 3 of every 16x16 tile (tiles 16 or 4 rows high),
-  // each at up to the default 16 instants under the open shutter.
-  const std::uint64_t possible =
-      16 * 4 * (2 * lattice_positions(16, 16, 3) + lattice_positions(16, 4, 3));
+  // each at up to the default instants under the open shutter.
+  const std::uint64_t possible = AdaptiveSettings{}.max_instants * 4 *
+                                 (2 * lattice_positions(16, 16, 3) + lattice_positions(16, 4, 3));
   EXPECT_NE(text.find("\"possible_samples\": " + std::to_string(possible)), std::string::npos)
       << text.substr(0, 2000);
   r = testing::run_shutter(common + "--filter tent -o " + (dir / "g_%04d.exr"));

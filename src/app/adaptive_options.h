@@ -12,13 +12,13 @@ struct AdaptiveOptions {
   std::string refiner = "corners";
   std::string criteria = "contrast,object,signature";
   std::string contrast = "0.4,0.3,0.6";
-  double variance_threshold = 0.01;
-  int max_level = 3;
-  int min_level = 0;
-  bool jitter_initial = false;
-  int max_instants = 16;
-  int initial_spp = 4;
-  int max_spp = 64;
+  double variance_threshold = AdaptiveSettings{}.criteria.variance_threshold;
+  int max_level = AdaptiveSettings{}.max_level;
+  int min_level = AdaptiveSettings{}.min_level;
+  bool jitter_initial = AdaptiveSettings{}.jitter_initial;
+  int max_instants = AdaptiveSettings{}.max_instants;
+  int initial_spp = AdaptiveSettings{}.initial_spp;
+  int max_spp = AdaptiveSettings{}.max_spp;
   std::string refinement_map;
 
   AdaptiveSettings settings() const;  // throws InputError naming the option
