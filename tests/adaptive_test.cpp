@@ -356,6 +356,15 @@ TEST(CornerRefiner, AStillFrameIsTheSameWhateverTheInstants) {
             render_corners(scene, {.max_instants = 64}).image);
 }
 
+// Where nothing moves during the exposure an instant is exact in time too: a still wheel under
+// an open shutter is sampled as under a closed one, one instant a point, with the same result.
+TEST(CornerRefiner, WhereNothingMovesAnOpenShutterTakesOneInstantAPoint) {
+  const Scene scene = testing::wheel_scene(0.0, 64, 36);
+  const AdaptiveRender open = render_corners(scene, {}, 360), closed = render_corners(scene, {});
+  EXPECT_EQ(open.stats.samples, closed.stats.samples);
+  EXPECT_EQ(open.image, closed.image);
+}
+
 // The wheel turning fast under an open shutter: the blurred spokes refine, the background
 // does not, and at the same number of samples the error against exact is lower than uniform
 // n-rooks sampling's.
@@ -462,7 +471,8 @@ TEST(Adaptive, FramesAreBitIdenticalForAnyThreadCount) {
 TEST(AdaptiveCommand, WritesRefinementMapsAndCountsAndRefusesWhatItCannotDo) {
   testing::TempDir dir;
   const std::string scene = testing::source_path("scenes/wagon_wheel.toml");
-  const std::string common = "render " + scene + " --resolution 64x36 --frames 30-31 " +
+  // Small enough that the spokes can reach into every tile.
+  const std::string common = "render " + scene + " --resolution 32x18 --frames 30-31 " +
                              "--shutter-angle 180 --integrator adaptive -q ";
   auto r = testing::run_shutter(common + "--refinement-map " + (dir / "map_%04d.png") +
                                 " --stats " + (dir / "stats.json") + " -o " +
@@ -473,10 +483,10 @@ TEST(AdaptiveCommand, WritesRefinementMapsAndCountsAndRefusesWhatItCannotDo) {
   }
   std::ifstream stats(dir / "stats.json");
   const std::string text((std::istreambuf_iterator<char>(stats)), {});
-  // Possible: every lattice position at level 3 of every 16x16 tile (tiles 16 or 4 rows high),
+  // Possible: every lattice position at level 3 of every 16x16 tile (tiles 16 or 2 rows high),
   // each at up to the default instants under the open shutter.
-  const std::uint64_t possible = AdaptiveSettings{}.max_instants * 4 *
-                                 (2 * lattice_positions(16, 16, 3) + lattice_positions(16, 4, 3));
+  const std::uint64_t possible = AdaptiveSettings{}.max_instants * 2 *
+                                 (lattice_positions(16, 16, 3) + lattice_positions(16, 2, 3));
   EXPECT_NE(text.find("\"possible_samples\": " + std::to_string(possible)), std::string::npos)
       << text.substr(0, 2000);
   r = testing::run_shutter(common + "--filter tent -o " + (dir / "g_%04d.exr"));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "render/corner_lattice.h"
 #include "render/corner_quadrature.h"
 #include "render/lattice_cache.h"
+#include "render/pixel_motion_field.h"
 #include "render/tile_loop.h"
 
 namespace shutter {
@@ -299,15 +301,23 @@ RenderedFrame CornerRefiner::render_frame(std::int64_t frame, FrameStats* stats)
   const TracedFrame traced(geometry_, camera_, settings_.shutter, frame, meter,
                            Traversal::Watertight);
   const CornerLattice lattice(adaptive_, settings_.seed, frame);
-  // An instant is an instant however often it is looked at.
-  const int max_instants = settings_.shutter.instantaneous() ? 1 : adaptive_.max_instants;
+  // An instant is an instant however often it is looked at, and so is a tile where nothing
+  // moves during the exposure (from the scene's closed-form motion, as for motion-shaped
+  // patterns): one instant a point there is exact in time.
+  const bool open = !settings_.shutter.instantaneous();
+  std::optional<PixelMotionField> motion;
+  if (open) motion.emplace(geometry_.scene(), camera_, traced.exposure(), 0.5);
+  const auto max_instants = [&](const TileRect& rect) {
+    const int side = std::max(rect.x1 - rect.x0, rect.y1 - rect.y0);
+    return open && !motion->at(rect.x0, rect.y0, side).still() ? adaptive_.max_instants : 1;
+  };
   Image image(settings_.width, settings_.height);
   Image map = adaptive_.record_map ? Image(settings_.width, settings_.height) : Image();
   tbb::enumerable_thread_specific<LatticeCache> caches;
   for_each_tile(TileGrid(settings_.width, settings_.height), meter,
                 [&](const TileRect& rect, TileCounters& counters) {
-                  CornerTile tile(lattice, adaptive_, max_instants, traced.tracer(), caches.local(),
-                                  rect);
+                  CornerTile tile(lattice, adaptive_, max_instants(rect), traced.tracer(),
+                                  caches.local(), rect);
                   tile.sample_initial_squares();
                   tile.refine();
                   tile.reconstruct(image, adaptive_.record_map ? &map : nullptr);

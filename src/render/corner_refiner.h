@@ -17,7 +17,7 @@ namespace shutter {
 // tile that needs them). Each point also has a time τ, stratified over the shutter by its
 // lattice position (CornerLattice). Under an open shutter a point is the mean of instants from
 // τ on (LatticePoint), two to start with and twice as many, up to max_instants, wherever the
-// instants its square's points saw disagree; the spatial criteria then compare the points'
+// instants its square's points saw disagree (one in a tile where nothing moves); the spatial criteria then compare the points'
 // means and the sets of ids they saw (docs/adaptive.md, In space-time).
 //
 // A pixel's value (docs/adaptive.md), from the points' means: a square that was not split is worth
