@@ -38,21 +38,28 @@ class LatticeCache {
   const LatticePoint& at(int x, int y) const { return points_[index(x, y)]; }
 
   // Adds a run of point p's traced instants, in order, to p, which lies at `place`. The sums
-  // are kept in a local over the run: updated in the store, each instant's would wait on the
-  // store of the one before. Same order of additions, same results.
+  // are kept in a local over the run and stored once: updated in the store, each instant's
+  // would wait on the store of the one before, and a point's first sums, stored field by field
+  // and read back whole, would stall. Same order of additions, same results.
   void add(LatticePoint& p, std::span<const SampleValue> values, const PointPlace& place) {
     std::size_t k = 0;
     if (p.traced == 0) p.first = values[k++];
     if (k < values.size()) {
-      if (p.more == LatticePoint::one_instant) {
-        p.more = static_cast<std::uint32_t>(instants_.size());
-        PointInstants& more = instants_.emplace_back();
-        more.place = place;
-        more.add(p.first);
+      const bool first_run = p.more == LatticePoint::one_instant;
+      PointInstants sums;
+      if (first_run) {
+        sums.place = place;
+        sums.add(p.first);
+      } else {
+        sums = instants_[p.more];
       }
-      PointInstants sums = instants_[p.more];
       for (; k < values.size(); ++k) sums.add(values[k]);
-      instants_[p.more] = sums;
+      if (first_run) {
+        p.more = static_cast<std::uint32_t>(instants_.size());
+        instants_.push_back(sums);
+      } else {
+        instants_[p.more] = sums;
+      }
     }
     p.traced = static_cast<std::uint16_t>(p.traced + values.size());
   }
