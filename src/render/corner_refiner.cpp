@@ -236,10 +236,19 @@ class CornerTile {
     return means.needs_refinement(c);
   }
 
-  // The same decisions as the refinement, from the same samples.
+  // Whether the refinement split the square: the centre of a square's child is a point of
+  // that child alone (and a corner of its descendants), so it was sampled exactly then.
+  // Asking the criteria again would not do: a point shared with a neighbour that refined
+  // later has taken more instants since, and may have changed their answer.
+  bool was_split(const Square& s) const {
+    const Square child = s.child(0);
+    return cache_.claimed(child.x + child.size / 2, child.y + child.size / 2);
+  }
+
+  // The refinement's decisions, and the same criteria at the deepest level.
   Color value(const Square& s, int& depth) const {
     const int max_level = adaptive_.max_level;
-    if (s.level < adaptive_.min_level || (s.level < max_level && disagree(s))) {
+    if (s.level < max_level && was_split(s)) {
       double r = 0, g = 0, b = 0;
       for (int i = 0; i < 4; ++i) {
         const Color c = value(s.child(i), depth);

@@ -34,8 +34,17 @@ class LatticeCache {
     stamp = generation_;
     return true;
   }
-  LatticePoint& at(int x, int y) { return points_[index(x, y)]; }
-  const LatticePoint& at(int x, int y) const { return points_[index(x, y)]; }
+  // Whether (x, y) has been claimed since the last reset.
+  bool claimed(int x, int y) const { return stamps_[index(x, y)] == generation_; }
+  // A point claimed since the last reset: any other holds a previous tile's.
+  LatticePoint& at(int x, int y) {
+    SHUTTER_DCHECK(claimed(x, y));
+    return points_[index(x, y)];
+  }
+  const LatticePoint& at(int x, int y) const {
+    SHUTTER_DCHECK(claimed(x, y));
+    return points_[index(x, y)];
+  }
 
   // Adds a run of point p's traced instants, in order, to p, which lies at `place`. The sums
   // are kept in a local over the run and stored once: updated in the store, each instant's
