@@ -11,10 +11,12 @@ else { set terminal pngcairo size 1400,1000 font "DejaVu Sans,11"; ext = ".png" 
 set termoption noenhanced
 set output out.ext
 scenes = "benchmark_wheel picket_fence"
-# Cycles' four settings in blues and greens, shutter's methods in reds and black.
+# Cycles' four settings in blues and greens, shutter's methods in reds, purples and black.
 lines = "cycles/sobol cycles/sobol-adaptive cycles/pmj cycles/pmj-adaptive " . \
-  "shutter/default shutter/jittered shutter/adaptive-progressive-sobol"
-colours = "#1f77b4 #aec7e8 #2ca02c #98df8a #d62728 #ff7f0e #000000"
+  "shutter/default shutter/jittered shutter/adaptive-progressive-sobol " . \
+  "shutter/adaptive-corners-level-0 shutter/adaptive-corners-level-1 " . \
+  "shutter/adaptive-corners-level-2"
+colours = "#1f77b4 #aec7e8 #2ca02c #98df8a #d62728 #ff7f0e #000000 #9467bd #c5b0d5 #8c564b"
 line(r, m) = r."/".m
 # Columns: scene, renderer, method, setting, rmse, flicker, render_seconds, whole_seconds.
 set multiplot layout 2,2 title "Cycles and shutter in one run: error against time (frames 0-2, 360-degree shutter)" font ",14"

@@ -146,27 +146,36 @@ std::vector<Measured> cycles_runs(const SceneSetup& s, const BenchScene& referen
   return runs;
 }
 
-// A shutter method: its options at budget n, and the smallest budget it takes.
+// A shutter method: its options at budget n, and the budgets it takes.
 struct ShutterMethod {
   const char* name;
   const char* options;  // before the budget
   const char* budget;   // the option n goes to
-  int smallest;
+  int smallest, largest;
+  bool powers_of_two;  // the option takes nothing else
 };
 constexpr ShutterMethod shutter_methods[] = {
-    {"default", "", "--spp", 1},  // Sobol' shaped to motion
-    {"jittered", "--pattern jittered", "--spp", 1},
+    {"default", "", "--spp", 1, 65536, false},  // Sobol' shaped to motion
+    {"jittered", "--pattern jittered", "--spp", 1, 65536, false},
     {"adaptive-progressive-sobol", "--integrator adaptive --refiner progressive --pattern sobol",
-     "--max-spp", 4}};
+     "--max-spp", 4, 65536, false},
+    // The corner refiner's budget is two-dimensional: a few levels, each at 1 to 64 instants.
+    {"adaptive-corners-level-0", "--integrator adaptive --max-level 0", "--max-instants", 1, 64,
+     true},
+    {"adaptive-corners-level-1", "--integrator adaptive --max-level 1", "--max-instants", 1, 64,
+     true},
+    {"adaptive-corners-level-2", "--integrator adaptive --max-level 2", "--max-instants", 1, 64,
+     true}};
 
 // The budgets a method is tried at: 2^(k/2) rounded, so that the cheapest one that reaches an
-// error is at most about 1.4 times what that error needs (powers of two left up to 2x).
-std::vector<int> half_octave_budgets(int smallest, int largest) {
+// error is at most about 1.4 times what that error needs (powers of two left up to 2x), or the
+// powers of two where the option takes only those.
+std::vector<int> budgets_of(const ShutterMethod& method) {
   std::vector<int> budgets;
   for (int k = 0;; ++k) {
-    const int n = static_cast<int>(std::lround(std::exp2(k / 2.0)));
-    if (n > largest) return budgets;
-    if (n >= smallest && (budgets.empty() || n != budgets.back())) budgets.push_back(n);
+    const int n = static_cast<int>(std::lround(std::exp2(method.powers_of_two ? k : k / 2.0)));
+    if (n > method.largest) return budgets;
+    if (n >= method.smallest && (budgets.empty() || n != budgets.back())) budgets.push_back(n);
   }
 }
 
@@ -177,7 +186,7 @@ std::vector<Measured> shutter_runs(const SceneSetup& s, const BenchScene& refere
   const fs::path stats = dir / "stats.json";
   std::vector<Measured> runs;
   for (const ShutterMethod& method : shutter_methods) {
-    for (const int n : half_octave_budgets(method.smallest, 65536)) {
+    for (const int n : budgets_of(method)) {
       const std::string command =
           shell_quoted(self) + " render " +
           shell_quoted(fs::path(o.scenes_dir) / (std::string(s.name) + ".toml")) + " -o " +
