@@ -2,7 +2,7 @@
 # Runs `shutter bench` and draws its charts into docs/bench/ (PNG and SVG).
 # Usage: scripts/bench.sh [--full | --against-cycles | --alternatives]   (the default matrix
 # takes minutes; --full is the one the charts of docs/performance.md come from;
-# --against-cycles runs Blender's Cycles beside shutter, about half an hour, for docs/cycles.md;
+# --against-cycles runs Blender's Cycles beside shutter, about 11 minutes, for docs/cycles.md;
 # --alternatives, vector blur and TAA against supersampling, a few minutes, for
 # docs/alternatives.md)
 set -euo pipefail
