@@ -1,6 +1,7 @@
 #include "sampling/moving_bar.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -46,13 +47,22 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
   BarTrial trial{c, s, first + (last - first) * rng.next_double(), 0};
   const SliceDensity density{low, std::min(std::abs(c), std::abs(s)),
                              std::max(std::abs(c), std::abs(s))};
-  // Both factors are piecewise linear, with a few kinks: the midpoint rule on this many steps
-  // errs by about 1e-5, far below the errors of the estimates it judges.
-  constexpr int steps = 500;
-  const double du = (high - low) / steps;
-  for (int i = 0; i < steps; ++i) {
-    const double u = low + (i + 0.5) * du;
-    trial.exact += time_covered(bar, trial.start, u) * density(u) * du;
+  // Both factors are piecewise linear in u, so between their kinks the product is quadratic
+  // and two-point Gauss–Legendre integrates it exactly; its nodes lie inside each piece, so a
+  // still bar's jumps at the kinks do not matter.
+  const double start = trial.start, w = bar.width, v = bar.speed;
+  std::array<double, 8> kinks{low,   high,      low + density.a, low + density.b,
+                              start, start + w, start + v,       start + w + v};
+  for (double& k : kinks) k = std::clamp(k, low, high);
+  std::sort(kinks.begin(), kinks.end());
+  const double node = 0.5 / std::numbers::sqrt3;
+  for (std::size_t i = 0; i + 1 < kinks.size(); ++i) {
+    const double from = kinks[i], to = kinks[i + 1];
+    if (to <= from) continue;
+    const double mid = 0.5 * (from + to), length = to - from;
+    for (const double u : {mid - node * length, mid + node * length}) {
+      trial.exact += 0.5 * length * time_covered(bar, start, u) * density(u);
+    }
   }
   return trial;
 }
