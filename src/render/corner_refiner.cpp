@@ -315,7 +315,7 @@ RenderedFrame CornerRefiner::render_frame(std::int64_t frame, FrameStats* stats)
   // patterns): one instant a point there is exact in time.
   const bool open = !settings_.shutter.instantaneous();
   std::optional<PixelMotionField> motion;
-  if (open) motion.emplace(geometry_.scene(), camera_, traced.exposure(), 0.5);
+  if (open) motion.emplace(geometry_.scene(), camera_, traced.exposure(), box_radius);
   const auto max_instants = [&](const TileRect& rect) {
     const int side = std::max(rect.x1 - rect.x0, rect.y1 - rect.y0);
     return open && !motion->at(rect.x0, rect.y0, side).still() ? adaptive_.max_instants : 1;

@@ -32,6 +32,10 @@ class CornerRefiner final : public FrameIntegrator {
 
   RenderedFrame render_frame(std::int64_t frame, FrameStats* stats = nullptr) const override;
 
+  // The rule integrates each pixel's own square: the box filter of this radius, the only one
+  // it takes.
+  static constexpr double box_radius = 0.5;
+
  private:
   const SceneGeometry& geometry_;
   RenderSettings settings_;

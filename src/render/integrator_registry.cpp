@@ -39,7 +39,9 @@ const NamedTable<IntegratorEntry>& refiners() {
         .help = "recursive corner-and-centre squares on a lattice",
         .uses_pattern = false,
         .unsupported = [](const IntegratorSetup& s) -> std::string {
-          if (s.filter.name() == "box" && s.filter.radius() == 0.5) return "";
+          if (s.filter.name() == "box" && s.filter.radius() == CornerRefiner::box_radius) {
+            return "";
+          }
           return "--refiner corners reconstructs each pixel's own square: it needs --filter "
                  "box with radius 0.5";
         },
