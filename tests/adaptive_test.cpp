@@ -321,6 +321,22 @@ TEST(CornerRefiner, MissesBlurredThinPicketsAsTheirSweptWidthPredicts) {
   EXPECT_EQ(missed({.max_level = 3, .min_level = 2}), 0.0);
 }
 
+// In time as the lecture refines in space: a point's instants halve only the gaps where what
+// it sees changes, or where a point of its square saw a change, so a wide bar sliding 30 px an
+// exposure is found at each of its two edges to within one of 64 slots, taking fewer than 0.4
+// of the 64 slots on average over the frame, though the bar passes four points in five (the
+// uniform doubling this replaced took all 64 at each); and each point's time average is then
+// within half a slot of each edge of the exact one, so the frame within 1/64 of the contrast.
+TEST(CornerRefiner, InTimeItHalvesOnlyTheGapsWhereWhatAPointSeesChanges) {
+  Scene scene = flat_scene(64, 16, 0.01);
+  Fence bar = pickets(1, 0.2, 10, 0.05, {1, 1, 1});
+  bar.velocity = 0.3 * scene.animation.fps;
+  scene.add(bar);
+  const AdaptiveRender r = render_corners(scene, {.max_level = 0, .max_instants = 64}, 360);
+  EXPECT_LT(static_cast<double>(r.stats.samples), 0.4 * 64 * lattice_positions(64, 16, 0));
+  EXPECT_LT(frame_error(r.image, exact_frame(scene, 360)).rmse, 0.9 / 64);
+}
+
 // The lattice runs through pixel corners, and so do the edges of the wagon wheel's hub, a
 // triangle fan centred on one: Embree's fast traversal let rays exactly on those edges miss
 // both triangles, lines of background across the hub. Every pixel wholly inside the hub must

@@ -56,23 +56,5 @@ TEST(CornerLattice, ThePointsTimesDependOnSeedAndFrameOnly) {
   EXPECT_EQ(differ_by_seed, 32);
 }
 
-// A point's first 2^j instants fall one in each of 2^j equal strata, and instant 0 is the
-// point's own time.
-TEST(CornerLattice, APointsFirstInstantsFillAsManyStrataOfTheShutter) {
-  for (double first : {0.0, 0.3, 0.999}) {
-    EXPECT_EQ(CornerLattice::instant(first, 0), first);
-    for (int j = 0; j <= 6; ++j) {
-      std::set<long> strata;
-      for (std::uint32_t k = 0; k < (1u << j); ++k) {
-        const double t = CornerLattice::instant(first, k);
-        ASSERT_GE(t, 0.0);
-        ASSERT_LT(t, 1.0);
-        strata.insert(static_cast<long>(std::floor(t * (1 << j))));
-      }
-      EXPECT_EQ(strata.size(), std::size_t{1} << j) << "first " << first << ", 2^" << j;
-    }
-  }
-}
-
 }  // namespace
 }  // namespace shutter

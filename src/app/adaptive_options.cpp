@@ -59,7 +59,7 @@ void add_adaptive_options(CLI::App& cmd, AdaptiveOptions& o) {
   cmd.add_flag("--jitter-initial", o.jitter_initial,
                "corners: jitter the initial samples off the lattice");
   cmd.add_option("--max-instants", o.max_instants,
-                 "corners: instants each lattice point averages over the shutter, at most, a "
+                 "corners: instants each lattice point integrates the shutter over, at most, a "
                  "power of two (1: one instant a point)")
       ->check(CLI::IsMember({1, 2, 4, 8, 16, 32, 64}))
       ->capture_default_str();

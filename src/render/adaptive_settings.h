@@ -17,11 +17,11 @@ struct AdaptiveSettings {
   int max_level = 3;
   int min_level = 0;
   bool jitter_initial = false;
-  // corners: instants each lattice point integrates the shutter over, at most; it starts with
-  // two (one under an instantaneous shutter, or in a tile where nothing moves) and doubles
-  // while what its square saw disagrees. 1 is the lecture's refiner: one instant a point. 32
-  // keeps its flicker under motion blur below uniform Sobol' sampling's at 64 points a pixel
-  // (docs/adaptive.md).
+  // corners: the slots of each lattice point's cycle over the shutter, and so the most instants
+  // it takes; it starts with two (one under an instantaneous shutter, or in a tile where
+  // nothing moves) and halves the gaps between them where what it or its square's points see
+  // changes. 1 is the lecture's refiner: one instant a point. 32 keeps its flicker under motion
+  // blur below uniform Sobol' sampling's at 64 points a pixel (docs/adaptive.md).
   int max_instants = 32;
   // progressive: points per pixel in the initial phase, and at most.
   int initial_spp = 4;

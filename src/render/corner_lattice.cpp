@@ -47,11 +47,6 @@ FilmSample CornerLattice::at(long X, long Y) const {
   return {.x = x / units_per_pixel_, .y = y / units_per_pixel_, .u = u};
 }
 
-double CornerLattice::instant(double first, std::uint32_t k) {
-  const double t = first + unit_from_bits(reverse_bits(k));
-  return t < 1 ? t : t - 1;
-}
-
 namespace {
 
 // The bits of v spread to the even positions: half of a Morton index.

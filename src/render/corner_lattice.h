@@ -19,12 +19,6 @@ class CornerLattice {
 
   FilmSample at(long X, long Y) const;
 
-  // The time of instant k of a point whose first instant is at `first`: the base-2 radical
-  // inverse of k, turned by `first` (a Cranley-Patterson rotation), so that any point's first
-  // 2^j instants fall one in each of 2^j equal strata of the shutter, and instant 0 is the
-  // first.
-  static double instant(double first, std::uint32_t k);
-
  private:
   // Times for the points born at one level (`key_index` 2·level + kind, kind 1 for centres):
   // the Owen-scrambled base-4 radical inverse of the Morton index of (i, j). Every aligned

@@ -1,9 +1,8 @@
 #include "render/corner_refiner.h"
 
-#include <tbb/enumerable_thread_specific.h>
-
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,8 +11,8 @@
 #include "core/error.h"
 #include "render/corner_lattice.h"
 #include "render/corner_quadrature.h"
-#include "render/lattice_cache.h"
 #include "render/pixel_motion_field.h"
+#include "render/slot_cycle.h"
 #include "render/tile_loop.h"
 
 namespace shutter {
@@ -35,19 +34,19 @@ struct Square {
 // same decisions. Samples go to the tracer a phase (or level) at a time, so they form packets.
 class CornerTile {
  public:
-  CornerTile(const CornerLattice& lattice, const AdaptiveSettings& adaptive, int max_instants,
+  CornerTile(const CornerLattice& lattice, const AdaptiveSettings& adaptive, int slots,
              const PacketTracer& tracer, LatticeCache& cache, const TileRect& tile)
       : lattice_(lattice),
         adaptive_(adaptive),
-        max_instants_(max_instants),
-        initial_instants_(std::min(2, max_instants)),
+        cycle_(slots),
+        initial_instants_(std::min(2, slots)),
         tracer_(tracer),
         cache_(cache),
         tile_(tile),
         units_(lattice.units_per_pixel()),
         origin_x_(static_cast<long>(tile.x0) * units_),
         origin_y_(static_cast<long>(tile.y0) * units_) {
-    cache_.reset(TileGrid::tile_size * units_);
+    cache_.reset(TileGrid::tile_size * units_, cycle_, adaptive.criteria);
   }
 
   // Initial phase: every pixel's squares at min_level.
@@ -108,7 +107,7 @@ class CornerTile {
     const std::uint64_t side = std::uint64_t{1} << adaptive_.max_level;
     const auto w = static_cast<std::uint64_t>(width()), h = static_cast<std::uint64_t>(height());
     return ((w * side + 1) * (h * side + 1) + w * h * side * side) *
-           static_cast<std::uint64_t>(max_instants_);
+           static_cast<std::uint64_t>(cycle_.slots());
   }
 
  private:
@@ -117,24 +116,17 @@ class CornerTile {
 
   void request(int x, int y) {
     if (!cache_.claim(x, y)) return;
-    cache_.at(x, y) = {};
-    request_instants(x, y, initial_instants_);
-  }
-  void request_instants(int x, int y, int n) {
     LatticePoint& p = cache_.at(x, y);
-    PointPlace where;
-    if (p.more != LatticePoint::one_instant) {
-      where = cache_.place(p);
-    } else {
-      const FilmSample at = lattice_.at(origin_x_ + x, origin_y_ + y);
-      where = {at.x, at.y, at.u};
-    }
-    for (int k = p.queued; k < p.queued + n; ++k) {
-      pending_.push_back({where.x, where.y,
-                          CornerLattice::instant(where.first_time, static_cast<std::uint32_t>(k))});
-      pending_at_.push_back({x, y, where.first_time});
-    }
-    p.queued = static_cast<std::uint16_t>(p.queued + n);
+    p = {};
+    const FilmSample at = lattice_.at(origin_x_ + x, origin_y_ + y);
+    const PointPlace where{at.x, at.y, at.u};
+    request_slot(where, x, y, 0);
+    if (initial_instants_ == 2) request_slot(where, x, y, cycle_.middle(0, cycle_.slots()));
+    p.queued = static_cast<std::uint16_t>(initial_instants_);
+  }
+  void request_slot(const PointPlace& where, int x, int y, std::uint32_t slot) {
+    pending_.push_back({where.x, where.y, cycle_.time(where.first_time, slot)});
+    pending_at_.push_back({x, y, where.first_time, slot});
   }
   void request_square(const Square& s) {
     for (const auto& [x, y] : points_of(s)) request(x, y);
@@ -149,8 +141,10 @@ class CornerTile {
       while (end < pending_.size() && pending_at_[end].x == at.x && pending_at_[end].y == at.y) {
         ++end;
       }
-      cache_.add(cache_.at(at.x, at.y), {&values_[i], end - i},
-                 {pending_[i].x, pending_[i].y, at.first_time});
+      slots_.clear();
+      for (std::size_t k = i; k < end; ++k) slots_.push_back(pending_at_[k].slot);
+      LatticePoint& p = cache_.at(at.x, at.y);
+      cache_.add(p, {&values_[i], end - i}, slots_, {pending_[i].x, pending_[i].y, at.first_time});
       i = end;
     }
     traced_ += pending_.size();
@@ -158,33 +152,61 @@ class CornerTile {
     pending_at_.clear();
   }
 
-  // The refinement in time: while the instants a square's five points saw disagree, each of
-  // them takes as many instants again, up to max_instants. A point's value is then the mean of
-  // instants stratified over the whole shutter, which the spatial decisions compare. The
-  // square's five points are judged together, so that a point whose few instants all missed
-  // a thin trail that its neighbours met refines with them.
+  // The refinement in time, as the lecture's in space: a point's gap between two instants
+  // whose samples differ gets the instant half way, down to one slot; and so does any gap of
+  // it over a part of the shutter where a point of its square found a change to the slot,
+  // since neighbours see the same motion a little earlier or later: a point whose two instants
+  // both missed a thin trail that its neighbours met finds it with them. Found to the slot,
+  // not merely seen between two instants, so that a neighbour's wide first doubt costs it
+  // nothing. A point's value is then the
+  // trapezoid rule's integral round its cycle, which the spatial decisions compare. A square
+  // is judged again only once one of its points has more instants.
   void refine_in_time(const std::vector<Square>& squares) {
-    if (max_instants_ <= initial_instants_) return;
-    // Once a round: a point shared by several squares doubles once.
-    const auto can_double = [&](const std::pair<int, int>& at) {
-      const LatticePoint& p = cache_.at(at.first, at.second);
-      return p.queued == p.traced && p.queued < max_instants_;
-    };
+    if (initial_instants_ < 2) return;
+    judged_at_.assign(squares.size(), ~0u);
     for (;;) {
-      for (const Square& s : squares) {
-        const auto points = points_of(s);
-        // The cheap test first: a square none of whose points can double asks for nothing.
-        if (std::none_of(points.begin(), points.end(), can_double) || !instants_disagree(s)) {
-          continue;
-        }
-        for (const auto& at : points) {
-          if (can_double(at)) {
-            request_instants(at.first, at.second, cache_.at(at.first, at.second).queued);
-          }
-        }
+      for (std::size_t i = 0; i < squares.size(); ++i) {
+        std::uint32_t instants = 0;
+        for (const auto& [x, y] : points_of(squares[i])) instants += cache_.at(x, y).traced;
+        if (instants == judged_at_[i]) continue;
+        judged_at_[i] = instants;
+        request_bisections(squares[i]);
       }
       if (pending_.empty()) return;
       trace_pending();
+    }
+  }
+  void request_bisections(const Square& s) {
+    const auto points = points_of(s);
+    std::array<std::uint64_t, 5> changed{};
+    bool differing = false;
+    for (int k = 0; k < 5; ++k) {
+      const LatticePoint& p = cache_.at(points[k].first, points[k].second);
+      if (p.more == LatticePoint::one_instant) continue;
+      changed[k] = cache_.instants(p).changed_parts;
+      differing |= cache_.instants(p).differs != 0;
+    }
+    if (!differing) return;
+    for (int k = 0; k < 5; ++k) {
+      const auto [x, y] = points[k];
+      LatticePoint& p = cache_.at(x, y);
+      // Once a round: a point shared by several squares is bisected by the first.
+      if (p.more == LatticePoint::one_instant || p.queued != p.traced) continue;
+      // Where the others found a change: its own are its differing gaps.
+      std::uint64_t others = 0;
+      for (int o = 0; o < 5; ++o) others |= o == k ? 0 : changed[o];
+      const PointInstants& in = cache_.instants(p);
+      const std::uint64_t meeting = cycle_.starts_meeting(
+          in.filled, cycle_.slots_meeting(in.place.first_time, others));
+      int added = 0;
+      for (std::uint64_t halve = cycle_.open_starts(in.filled) & (in.differs | meeting); halve;
+           halve &= halve - 1) {
+        const auto slot = static_cast<std::uint32_t>(std::countr_zero(halve));
+        const std::uint32_t gap = cycle_.gap(slot, cycle_.next(in.filled, slot));
+        request_slot(in.place, x, y, cycle_.middle(slot, gap));
+        ++added;
+      }
+      p.queued = static_cast<std::uint16_t>(p.queued + added);
     }
   }
 
@@ -200,11 +222,6 @@ class CornerTile {
     const auto at = points_of(s);
     for (int i = 0; i < 5; ++i) points[i] = &cache_.at(at[i].first, at[i].second);
     return points;
-  }
-  bool instants_disagree(const Square& s) const {
-    SampleSummary seen;
-    for (const LatticePoint* p : corners_and_centre(s)) cache_.merge_instants(*p, seen);
-    return seen.needs_refinement(adaptive_.criteria);
   }
   // The spatial decision, on the points' time-integrated values: their means by contrast (and
   // variance), their id sets by the id criteria. With one instant a point, these are the
@@ -266,7 +283,8 @@ class CornerTile {
 
   const CornerLattice& lattice_;
   const AdaptiveSettings& adaptive_;
-  int max_instants_, initial_instants_;
+  SlotCycle cycle_;
+  int initial_instants_;
   const PacketTracer& tracer_;
   LatticeCache& cache_;
   TileRect tile_;
@@ -274,13 +292,16 @@ class CornerTile {
   long origin_x_, origin_y_;
   std::vector<Square> active_;
   std::vector<FilmSample> pending_;
-  // Which point each pending instant is of, and that point's first instant's time.
+  // Which point each pending instant is of, that point's slot 0's time, and the slot.
   struct PendingInstant {
     int x, y;
     double first_time;
+    std::uint32_t slot;
   };
   std::vector<PendingInstant> pending_at_;
   std::vector<SampleValue> values_;
+  std::vector<std::uint32_t> slots_;      // one run's, for the cache
+  std::vector<std::uint32_t> judged_at_;  // a square's points' instants when it was last judged
   std::uint64_t traced_ = 0;
 };
 
@@ -298,9 +319,10 @@ CornerRefiner::CornerRefiner(const SceneGeometry& geometry, const RenderSettings
   if (adaptive.min_level < 0 || adaptive.min_level > adaptive.max_level) {
     throw InputError("--min-level must be from 0 to --max-level");
   }
-  if (adaptive.max_instants < 1 || adaptive.max_instants > 64 ||
+  if (adaptive.max_instants < 1 || adaptive.max_instants > max_point_instants ||
       (adaptive.max_instants & (adaptive.max_instants - 1)) != 0) {
-    throw InputError("--max-instants must be a power of two from 1 to 64");
+    throw InputError("--max-instants must be a power of two from 1 to " +
+                     std::to_string(max_point_instants));
   }
 }
 
@@ -322,11 +344,10 @@ RenderedFrame CornerRefiner::render_frame(std::int64_t frame, FrameStats* stats)
   };
   Image image(settings_.width, settings_.height);
   Image map = adaptive_.record_map ? Image(settings_.width, settings_.height) : Image();
-  tbb::enumerable_thread_specific<LatticeCache> caches;
   for_each_tile(TileGrid(settings_.width, settings_.height), meter,
                 [&](const TileRect& rect, TileCounters& counters) {
                   CornerTile tile(lattice, adaptive_, max_instants(rect), traced.tracer(),
-                                  caches.local(), rect);
+                                  caches_.local(), rect);
                   tile.sample_initial_squares();
                   tile.refine();
                   tile.reconstruct(image, adaptive_.record_map ? &map : nullptr);

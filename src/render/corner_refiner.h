@@ -1,8 +1,11 @@
 #pragma once
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include "render/adaptive_settings.h"
 #include "render/frame_integrator.h"
 #include "render/frame_renderer.h"
+#include "render/lattice_cache.h"
 #include "render/scene_geometry.h"
 #include "scene/camera.h"
 
@@ -15,10 +18,12 @@ namespace shutter {
 // pixel, so a corner is shared by every square, pixel and level that touches it and traced
 // once per tile (a tile owns a private cache; positions on a tile's border are traced by each
 // tile that needs them). Each point also has a time τ, stratified over the shutter by its
-// lattice position (CornerLattice). Under an open shutter a point is the mean of instants from
-// τ on (LatticePoint), two to start with and twice as many, up to max_instants, wherever the
-// instants its square's points saw disagree (one in a tile where nothing moves); the spatial criteria then compare the points'
-// means and the sets of ids they saw (docs/adaptive.md, In space-time).
+// lattice position (CornerLattice). Under an open shutter a point is the integral of its
+// instants over a cycle of max_instants slots turned by τ (SlotCycle): two to start with, then
+// refined in time as the lecture refines in space, each gap between two instants that differ,
+// or over a time when a point of its square saw a change, halved, down to one slot (one
+// instant a point in a tile where nothing moves); the spatial criteria then compare the
+// points' integrals and the sets of ids they saw (docs/adaptive.md, In space-time).
 //
 // A pixel's value (docs/adaptive.md), from the points' means: a square that was not split is worth
 // ½E + ⅛(A+B+C+D); a split square is the mean of its four; a square at max_level whose
@@ -41,6 +46,8 @@ class CornerRefiner final : public FrameIntegrator {
   RenderSettings settings_;
   AdaptiveSettings adaptive_;
   Camera camera_;
+  // A thread's lattice cache, kept from frame to frame so that its stores grow once a run.
+  mutable tbb::enumerable_thread_specific<LatticeCache> caches_;
 };
 
 }  // namespace shutter

@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <limits>
 
-#include "render/refinement_criteria.h"
 #include "render/sample_value.h"
 
 namespace shutter {
@@ -42,26 +41,30 @@ class IdSet {
   bool overflowed_ = false;
 };
 
-// Where a lattice point lies on the film (pixels) and when its first instant looks (the
-// shutter's [0, 1)): what its further instants start from.
+// Where a lattice point lies on the film (pixels) and when its slot 0 looks (the shutter's
+// [0, 1)): what its further instants start from.
 struct PointPlace {
   double x, y, first_time;
 };
 
-// What a lattice point's instants saw, once it has more than one: their sums, their summary
-// for the criteria, and the id sets; and its place, so that further instants need not
-// recompute it.
+// The most instants, and so slots, a lattice point takes.
+inline constexpr int max_point_instants = 64;
+
+// What a lattice point's instants saw, once it has more than one: which slots of its cycle
+// (render/slot_cycle.h) they fill, one bit a slot, and where in the tile's store their samples
+// begin, one place a slot; their integral round the cycle by the trapezoid rule
+// (each instant worth half the gaps either side of it); the id sets; which gaps (by their
+// first slot) lie between instants that differ by the criteria, and the parts of the shutter
+// those of one slot touch; and its place, so that further instants need not recompute it.
 struct PointInstants {
   PointPlace place;
-  double r = 0, g = 0, b = 0;
-  SampleSummary seen;
+  double r = 0, g = 0, b = 0;  // in slots: the mean is this over the cycle's length
   IdSet objects, signatures, trace_hashes;
+  std::uint64_t filled = 0, differs = 0;
+  std::uint64_t changed_parts = 0;
+  std::uint32_t begin = 0;  // where slot 0's sample is in the tile's store
 
   void add(const SampleValue& v) {
-    r += v.color.r;
-    g += v.color.g;
-    b += v.color.b;
-    seen.add(v);
     objects.insert(v.object);
     signatures.insert(v.signature);
     trace_hashes.insert(v.trace_hash);

@@ -49,4 +49,22 @@ bool SampleSummary::needs_refinement(const RefinementCriteria& c) const {
   return c.variance && luminance_.standard_error() > c.variance_threshold;
 }
 
+bool samples_differ(const RefinementCriteria& c, const SampleValue& a, const SampleValue& b) {
+  if ((c.object && a.object != b.object) || (c.signature && a.signature != b.signature) ||
+      (c.trace_hash && a.trace_hash != b.trace_hash)) {
+    return true;
+  }
+  const auto exceeds = [](float x, float y, float threshold) {
+    return contrast_exceeds(std::min(x, y), std::max(x, y), threshold);
+  };
+  if (c.contrast && (exceeds(a.color.r, b.color.r, c.contrast_threshold.r) ||
+                     exceeds(a.color.g, b.color.g, c.contrast_threshold.g) ||
+                     exceeds(a.color.b, b.color.b, c.contrast_threshold.b))) {
+    return true;
+  }
+  // Two samples' standard error of the mean is half their difference.
+  return c.variance &&
+         0.5 * std::abs(luminance(a.color) - luminance(b.color)) > c.variance_threshold;
+}
+
 }  // namespace shutter

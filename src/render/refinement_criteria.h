@@ -112,6 +112,10 @@ class SampleSummary {
   bool objects_differ_ = false, signatures_differ_ = false, hashes_differ_ = false;
 };
 
+// The criteria on two samples alone: SampleSummary's answer for the pair, without building it.
+bool samples_differ(const RefinementCriteria& criteria, const SampleValue& a,
+                    const SampleValue& b);
+
 inline bool needs_refinement(const RefinementCriteria& criteria,
                              std::span<const SampleValue> samples) {
   SampleSummary summary;
