@@ -196,11 +196,14 @@ class CornerTile {
       std::uint64_t others = 0;
       for (int o = 0; o < 5; ++o) others |= o == k ? 0 : changed[o];
       const PointInstants& in = cache_.instants(p);
-      const std::uint64_t meeting = cycle_.starts_meeting(
-          in.filled, cycle_.slots_meeting(in.place.first_time, others));
+      const std::uint64_t open = cycle_.open_starts(in.filled);
+      std::uint64_t halve = open & in.differs;
+      if (others != 0 && (open & ~halve) != 0) {
+        halve |= open & cycle_.starts_meeting(in.filled,
+                                              cycle_.slots_meeting(in.place.first_time, others));
+      }
       int added = 0;
-      for (std::uint64_t halve = cycle_.open_starts(in.filled) & (in.differs | meeting); halve;
-           halve &= halve - 1) {
+      for (; halve; halve &= halve - 1) {
         const auto slot = static_cast<std::uint32_t>(std::countr_zero(halve));
         const std::uint32_t gap = cycle_.gap(slot, cycle_.next(in.filled, slot));
         request_slot(in.place, x, y, cycle_.middle(slot, gap));
