@@ -322,7 +322,7 @@ TEST(CornerRefiner, MissesBlurredThinPicketsAsTheirSweptWidthPredicts) {
 }
 
 // In time as the lecture refines in space: a point's instants halve only the gaps where what
-// it sees changes, or where a point of its square saw a change, so a wide bar sliding 30 px an
+// it sees changes, or where a point of its square found a change, so a wide bar sliding 30 px an
 // exposure is found at each of its two edges to within one of 64 slots, taking fewer than 0.4
 // of the 64 slots on average over the frame, though the bar passes four points in five (the
 // uniform doubling this replaced took all 64 at each); and each point's time average is then
