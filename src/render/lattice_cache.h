@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -110,8 +109,8 @@ class LatticeCache {
   }
 
   // Room for a point's samples, one place a slot, so that neighbours in time lie together:
-  // where it starts. The store is kept between tiles, so that it is written once, not
-  // cleared for each.
+  // where it starts. The store is kept between tiles and frames, so that it is written once,
+  // not cleared for each.
   std::uint32_t take_slots() {
     const auto begin = static_cast<std::uint32_t>(samples_used_);
     samples_used_ += static_cast<std::size_t>(cycle_.slots());
