@@ -465,7 +465,7 @@ TEST(ProgressiveRefiner, RefusesAPatternThatIsNotProgressive) {
   }
 }
 
-TEST(Adaptive, FramesAreBitIdenticalForAnyThreadCount) {
+TEST(Adaptive, FramesAreBitIdenticalForAnyThreadCountAndWhateverCameBefore) {
   const Scene scene = testing::wheel_scene(1.5, 96, 54);
   EmbreeDevice device;
   SceneGeometry geometry(device, scene);
@@ -482,6 +482,12 @@ TEST(Adaptive, FramesAreBitIdenticalForAnyThreadCount) {
   }
   EXPECT_EQ(frames[0][0], frames[1][0]);
   EXPECT_EQ(frames[0][1], frames[1][1]);
+  // The corner refiner keeps its threads' lattice stores from frame to frame; what it rendered
+  // before must not show in a frame.
+  const CornerRefiner after_others(geometry, settings, {.max_level = 3, .jitter_initial = true});
+  after_others.render(7);
+  after_others.render(1);
+  EXPECT_EQ(after_others.render(4), frames[0][0]);
 }
 
 TEST(AdaptiveCommand, WritesRefinementMapsAndCountsAndRefusesWhatItCannotDo) {
