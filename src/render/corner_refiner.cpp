@@ -158,9 +158,9 @@ class CornerTile {
   // since neighbours see the same motion a little earlier or later: a point whose two instants
   // both missed a thin trail that its neighbours met finds it with them. Found to the slot,
   // not merely seen between two instants, so that a neighbour's wide first doubt costs it
-  // nothing. A point's value is then the
-  // trapezoid rule's integral round its cycle, which the spatial decisions compare. A square
-  // is judged again only once one of its points has more instants.
+  // nothing. A point's value is then the trapezoid rule's integral round its cycle, which the
+  // spatial decisions compare. A square is judged again only once one of its points has more
+  // instants.
   void refine_in_time(const std::vector<Square>& squares) {
     if (initial_instants_ < 2) return;
     judged_at_.assign(squares.size(), ~0u);

@@ -21,9 +21,9 @@ namespace shutter {
 // lattice position (CornerLattice). Under an open shutter a point is the integral of its
 // instants over a cycle of max_instants slots turned by τ (SlotCycle): two to start with, then
 // refined in time as the lecture refines in space, each gap between two instants that differ,
-// or over a time when a point of its square saw a change, halved, down to one slot (one
-// instant a point in a tile where nothing moves); the spatial criteria then compare the
-// points' integrals and the sets of ids they saw (docs/adaptive.md, In space-time).
+// or over a time when a point of its square found a change to the slot, halved, down to one
+// slot (one instant a point in a tile where nothing moves); the spatial criteria then compare
+// the points' integrals and the sets of ids they saw (docs/adaptive.md, In space-time).
 //
 // A pixel's value (docs/adaptive.md), from the points' means: a square that was not split is worth
 // ½E + ⅛(A+B+C+D); a split square is the mean of its four; a square at max_level whose

@@ -79,10 +79,6 @@ class LatticeCache {
   const SampleValue& sample(const PointInstants& in, std::uint32_t slot) const {
     return samples_[in.begin + slot];
   }
-  PointInstants& instants(const LatticePoint& p) {
-    SHUTTER_DCHECK(p.more != LatticePoint::one_instant);
-    return instants_[p.more];
-  }
   const PointInstants& instants(const LatticePoint& p) const {
     SHUTTER_DCHECK(p.more != LatticePoint::one_instant);
     return instants_[p.more];
