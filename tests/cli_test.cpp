@@ -35,8 +35,9 @@ TEST(Cli, ErrorsNameTheProblemAndTheNearestValidName) {
       {render + "-o x.mkv stray", "render: unexpected argument stray"},
       {render + "--spp 16.5 -o x.mkv",
        "--spp: expected a whole number from 1 to 1048576, not 16.5"},
-      {render + "--shutter-angle abc -o x.mkv",
-       "--shutter-angle: expected a number from 0 to 360"}};
+      {render + "--shutter-angle abc -o x.mkv", "--shutter-angle: expected a number from 0 to 360"},
+      {"convergence --speeds 1 --bar-width 0.5 --bar-period 0.5",
+       "--bar-period must exceed --bar-width"}};
   for (const auto& [arguments, says] : cases) {
     const auto r = testing::run_shutter(arguments);
     EXPECT_EQ(r.status, 2) << arguments;

@@ -6,11 +6,14 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
+#include <set>
 #include <tuple>
 #include <vector>
 
 #include "analysis/image_metrics.h"
 #include "core/hash.h"
+#include "objects/fence.h"
 #include "objects/scene_loader.h"
 #include "objects/wheel.h"
 #include "render/exact_renderer.h"
@@ -97,6 +100,38 @@ TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
   }
 }
 
+// A repeated bar's exact value is its integral over the unit cube, which a fine midpoint grid
+// over (x, y, t) approaches; and its trials' angles keep to the band asked for, in every
+// quadrant.
+TEST(SpaceTime, RepeatedBarsIntegrateExactlyAtTheirAngles) {
+  const MovingBar bars[] = {
+      {.speed = 0, .width = 0.2, .period = 0.5},
+      {.speed = 0.9, .width = 0.4, .period = 1.1},
+      {.speed = 3, .width = 0.25, .period = 0.7, .angle_min = 0.4, .angle_max = 1.1}};
+  constexpr int side = 200, slabs = 64;
+  for (const MovingBar& bar : bars) {
+    std::set<int> quadrants;
+    for (std::uint64_t key = 1; key <= 24; ++key) {
+      const BarTrial trial = draw_bar(bar, key);
+      const double angle = std::atan2(std::abs(trial.sin_angle), std::abs(trial.cos_angle));
+      EXPECT_GE(angle, bar.angle_min - 1e-12);
+      EXPECT_LE(angle, bar.angle_max + 1e-12);
+      quadrants.insert(2 * (trial.cos_angle < 0) + (trial.sin_angle < 0));
+      if (key > 3) continue;
+      double sum = 0;
+      for (int i = 0; i < side; ++i) {
+        for (int j = 0; j < side; ++j) {
+          for (int k = 0; k < slabs; ++k) {
+            sum += bar_value(bar, trial, {(i + 0.5) / side, (j + 0.5) / side, (k + 0.5) / slabs});
+          }
+        }
+      }
+      EXPECT_NEAR(trial.exact, sum / (side * side * slabs), 2e-3) << bar.speed;
+    }
+    EXPECT_EQ(quadrants.size(), 4u) << bar.speed;
+  }
+}
+
 // The moving-bar model at 64 points: shaped jittered strata beat both cubes and padding where
 // content crosses a few domains per shutter, and are never more than 10% behind the better of
 // them in MSE (5% in RMSE) at any speed.
@@ -113,6 +148,70 @@ TEST(SpaceTime, ShapedStrataBeatCubesAndPaddingWhereTheModelPredicts) {
       EXPECT_GT(best, 1.44 * shaped) << "speed " << speed;
     }
   }
+}
+
+// A pattern that does not shape its own strata takes joint or padded points as the moving-bar
+// model finds for the cell of what moves: thin pickets repeating about as far as they move
+// (the picket fence) want joint points, where one wide bar crossing many domains wants padded
+// ones.
+TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
+  const auto pattern = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Motion});
+  const auto& shaped = dynamic_cast<const MotionShapedPattern&>(*pattern);
+  const auto joint = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Cube});
+  const auto padded = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Padded});
+  using Shape = MotionShapedPattern::Shape;
+  auto model_says = [&](const PixelMotion& motion) {
+    const MovingBar bar = MotionShapedPattern::model_bar(motion);
+    const auto trials = draw_bars(bar, 1024);
+    return moving_bar_mse(*joint, bar, trials, 16) <= moving_bar_mse(*padded, bar, trials, 16)
+               ? Shape::Joint
+               : Shape::Padded;
+  };
+  const PixelMotion pickets{.slowest = 2,
+                            .fastest = 2,
+                            .heading_x = 1,
+                            .heading_y = 0,
+                            .heading_known = true,
+                            .bar_width = 0.87,
+                            .bar_period = 2.17};
+  PixelMotion one_bar = pickets;
+  one_bar.slowest = one_bar.fastest = 16;
+  one_bar.bar_width = 2;
+  one_bar.bar_period = 0;
+  EXPECT_EQ(shaped.shape_for(16, pickets), Shape::Joint);
+  EXPECT_EQ(model_says(pickets), Shape::Joint);
+  EXPECT_EQ(shaped.shape_for(16, one_bar), Shape::Padded);
+  EXPECT_EQ(model_says(one_bar), Shape::Padded);
+  for (const double speed : {0.3, 1.0, 5.0, 40.0}) {
+    for (const double width : {0.1, 0.6, 3.0}) {
+      PixelMotion m = pickets;
+      m.slowest = m.fastest = speed;
+      m.bar_width = width;
+      m.bar_period = 2.5 * width;
+      EXPECT_EQ(shaped.shape_for(16, m), model_says(m)) << speed << " " << width;
+    }
+  }
+}
+
+// The fence tells each pixel what moves through it: its pickets, as wide and as far apart as
+// the camera shows them there, moving along it.
+TEST(SpaceTime, PixelMotionKnowsTheFencesPickets) {
+  const Scene scene = load_scene(testing::source_path("scenes/picket_fence.toml"));
+  const Fence& fence = scene.object<Fence>(0);
+  const Camera film(scene.camera, 640, 360);
+  const Shutter shutter = Shutter::from_angle(360);
+  const PixelMotionField field(scene, film, shutter.interval_of(20, scene.frame_duration()), 0.5);
+  int on_fence = 0;
+  for (int px = 0; px < 640; px += 32) {
+    const PixelMotion m = field.at(px, 200, 1);
+    if (m.still()) continue;
+    ++on_fence;
+    EXPECT_TRUE(m.heading_known);
+    EXPECT_NEAR(m.bar_width / m.bar_period, fence.picket_width / fence.spacing, 1e-9);
+    // One frame slides the fence by 0.92 of its spacing (the scene's own comment).
+    EXPECT_NEAR(m.fastest / m.bar_period, 0.92, 0.1) << px;
+  }
+  EXPECT_GE(on_fence, 5);
 }
 
 // Under an instantaneous shutter nothing moves during an exposure: the default shaping gives
@@ -151,6 +250,11 @@ TEST(SpaceTime, PixelMotionFollowsTheWheel) {
                           pixels_per_unit;  // at the pixel's centre
   EXPECT_NEAR(spokes.fastest, expected, 0.01 * expected);
   EXPECT_FALSE(spokes.mixed());
+  // Its spokes, one every 1/spokes of the circle at the pixel's radius, as wide as they are.
+  // (The wheel measures its film scale over a short step, hence the tolerance.)
+  EXPECT_NEAR(spokes.bar_width, w.spoke_width * pixels_per_unit, 1e-4 * spokes.bar_width);
+  const double spacing = 2 * std::numbers::pi * (rho + 0.5 / pixels_per_unit) / w.spokes;
+  EXPECT_NEAR(spokes.bar_period, spacing * pixels_per_unit, 1e-4 * spokes.bar_period);
   const PixelMotion rim_edge =
       field.at(320 + static_cast<int>(w.rim_inner_radius() * pixels_per_unit), 180, 1);
   EXPECT_TRUE(rim_edge.mixed());

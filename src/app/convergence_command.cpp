@@ -23,6 +23,7 @@ struct ConvergenceOptions {
   std::string csv;
   std::vector<double> speeds;  // the speed axis: the moving-bar model at each speed
   double bar_width = MovingBar{}.width;
+  double bar_period = MovingBar{}.period;
 };
 
 // The speed axis: for each pattern asked for (one, or every one with --all) in each
@@ -49,8 +50,9 @@ void run_speed_axis(const ConvergenceOptions& o) {
         break;
       }
       for (const double speed : o.speeds) {
-        const auto curve = moving_bar_curve(*pattern, {.speed = speed, .width = o.bar_width},
-                                            o.n_min, o.n_max, o.trials);
+        const auto curve = moving_bar_curve(
+            *pattern, {.speed = speed, .width = o.bar_width, .period = o.bar_period}, o.n_min,
+            o.n_max, o.trials);
         std::printf("%-24s %-8s %8g %8.3f %12.4g %12.4g\n", name.c_str(), mode.c_str(), speed,
                     curve.slope, curve.constant, curve.points.back().mse);
         csv << name << "," << mode << "," << speed << "," << curve.slope << "," << curve.constant;
@@ -70,6 +72,11 @@ void run_convergence(const ConvergenceOptions& o) {
     throw InputError("convergence: --n-max (" + std::to_string(o.n_max) +
                      ") must be at least twice --n-min (" + std::to_string(o.n_min) +
                      "): a slope needs two sample counts");
+  }
+  if (o.bar_period > 0 && o.bar_period <= o.bar_width) {
+    throw InputError(
+        "convergence: --bar-period must exceed --bar-width, or be 0 for one bar: bars as wide "
+        "as their spacing would touch");
   }
   if (!o.speeds.empty()) {
     run_speed_axis(o);
@@ -148,6 +155,11 @@ void add_convergence_command(CLI::App& app, CommandAction& action) {
       ->check(number_in(0.0, 1024.0));
   cmd->add_option("--bar-width", o->bar_width, "The speed axis' bar, in sample-domain widths")
       ->check(number_in(0.01, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--bar-period", o->bar_period,
+                  "The speed axis' bar repeated this far apart along its motion, in sample-domain "
+                  "widths (0: one bar)")
+      ->check(number_in(0.0, 1000.0))
       ->capture_default_str();
   cmd->callback([&action, o] { action = [o] { run_convergence(*o); }; });
 }

@@ -27,7 +27,12 @@ std::optional<FilmMotion> Fence::film_motion(const Camera& film, Point2 at, doub
       std::min(along_open, along_close) > length + r) {
     return std::nullopt;
   }
-  return film_motion_of(*moving);
+  FilmMotion motion = film_motion_of(*moving);
+  if (const auto along = film.film_shift(*p, open, *p + direction * spacing, open)) {
+    motion.bar_period = std::hypot(along->x, along->y);
+    motion.bar_width = motion.bar_period * picket_width / spacing;
+  }
+  return motion;
 }
 
 }  // namespace shutter

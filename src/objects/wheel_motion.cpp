@@ -1,6 +1,7 @@
 // How far the wheel's parts move across the film near a film point during one exposure: the
 // hub and rim only as the camera moves them, the spokes also along their circle.
 #include <cmath>
+#include <numbers>
 
 #include "objects/wheel.h"
 #include "scene/camera.h"
@@ -22,18 +23,23 @@ std::optional<FilmMotion> Wheel::film_motion(const Camera& film, Point2 at, doub
   const auto camera = film.film_shift(*p, open, *p, close);
   if (!camera) return std::nullopt;
   const FilmMotion still = film_motion_of(*camera);
-  const bool spokes = rho + r > hub_radius && rho - r < rim_inner_radius();
+  const bool near_spokes = rho + r > hub_radius && rho - r < rim_inner_radius();
   const bool still_parts = rho - r < hub_radius || rho + r > rim_inner_radius();
-  if (!spokes) return still;
+  if (!near_spokes) return still;
   // The arc a spoke point sweeps, laid along the circle's tangent, after the camera's shift:
   // through a turn or more the chord would say nothing about how far the spokes sweep.
   const double arc = std::abs(angle_at(close, duration) - angle_at(open, duration)) * rho;
   const auto spun = film.film_shift(*p, open, *p + tangent * arc, close);
   if (!spun) return std::nullopt;
-  const FilmMotion moving = film_motion_of(*spun);
+  FilmMotion moving = film_motion_of(*spun);
+  // The spokes across their motion: each as wide as it is, one every 1/spokes of the circle.
+  const double pixels_per_unit = std::hypot(along->x, along->y) / step;
+  moving.bar_width = spoke_width * pixels_per_unit;
+  moving.bar_period = 2 * std::numbers::pi * rho / spokes * pixels_per_unit;
   if (!still_parts) return moving;
   if (still.fastest > moving.fastest) return FilmMotion{moving.fastest, still.fastest, still.shift};
-  return FilmMotion{still.fastest, moving.fastest, moving.shift};
+  moving.slowest = still.fastest;
+  return moving;
 }
 
 }  // namespace shutter

@@ -14,8 +14,7 @@ PixelMotionField::PixelMotionField(const Scene& scene, const Camera& film,
 PixelMotion PixelMotionField::at(int px, int py, int side) const {
   const double half = 0.5 * side;
   double slowest = std::numeric_limits<double>::infinity(), fastest = 0;
-  Point2 shift{0, 0};
-  bool edges_across = true;
+  FilmMotion fastest_part;
   for (const auto& object : scene_.objects) {
     // Anything within the block's filter squares: out to their corners.
     const auto motion = object->film_motion(film_, {px + half, py + half},
@@ -25,18 +24,23 @@ PixelMotion PixelMotionField::at(int px, int py, int side) const {
     slowest = std::min(slowest, motion->slowest);
     if (motion->fastest > fastest) {
       fastest = motion->fastest;
-      shift = motion->shift;
-      edges_across = motion->edges_across;
+      fastest_part = *motion;
     }
   }
   if (fastest == 0) return {};
   // In widths of the sample domain, the filter's support.
   const double support = 2 * filter_radius_;
   PixelMotion motion{.slowest = slowest / support, .fastest = fastest / support};
-  if (edges_across) {
+  if (fastest_part.edges_across) {
+    const Point2 shift = fastest_part.shift;
     const double length = std::hypot(shift.x, shift.y);
     motion.heading_x = std::abs(shift.x) / length;
     motion.heading_y = std::abs(shift.y) / length;
+    motion.heading_known = true;
+  }
+  if (fastest_part.bar_width > 0) {
+    motion.bar_width = fastest_part.bar_width / support;
+    motion.bar_period = fastest_part.bar_period / support;
   }
   return motion;
 }

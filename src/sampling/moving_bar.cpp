@@ -27,32 +27,59 @@ struct SliceDensity {
   }
 };
 
-// For one point at u along the normal, the fraction of the shutter the bar covers it.
+// For one point at u along the normal, the fraction of the shutter a bar starting at `start`
+// covers it.
 double time_covered(const MovingBar& bar, double start, double u) {
   if (bar.speed == 0) return u >= start && u <= start + bar.width ? 1 : 0;
   const double enter = (u - start - bar.width) / bar.speed, leave = (u - start) / bar.speed;
   return std::max(0.0, std::min(1.0, leave) - std::max(0.0, enter));
 }
 
+// The starts of the bars that can meet the span [low, high] during the shutter: one, or every
+// period of the repeated bar.
+std::vector<double> bar_starts(const MovingBar& bar, double start, double low, double high) {
+  if (bar.period <= 0) return {start};
+  std::vector<double> starts;
+  const double first = std::ceil((low - bar.width - bar.speed - start) / bar.period);
+  for (double k = first; start + k * bar.period <= high; ++k) {
+    starts.push_back(start + k * bar.period);
+  }
+  return starts;
+}
+
+// The angle of the bar's motion from `draw` in [0, 1): within [angle_min, angle_max] of an axis,
+// in the quadrant draw picks, mirrored in odd quadrants so that the full range is 2π·draw.
+double draw_angle(const MovingBar& bar, double draw) {
+  const double quadrant = std::floor(4 * draw), within = 4 * draw - quadrant;
+  const bool odd = static_cast<int>(quadrant) % 2 == 1;
+  const double theta =
+      bar.angle_min + (odd ? 1 - within : within) * (bar.angle_max - bar.angle_min);
+  return quadrant * 0.5 * std::numbers::pi + (odd ? 0.5 * std::numbers::pi - theta : theta);
+}
+
 }  // namespace
 
 BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
   SplitMix64 rng(key, 0xba7);
-  const double angle = 2 * std::numbers::pi * rng.next_double();
+  const double angle = draw_angle(bar, rng.next_double());
   const double c = std::cos(angle), s = std::sin(angle);
   const double low = std::min(0.0, c) + std::min(0.0, s),
                high = std::max(0.0, c) + std::max(0.0, s);
-  // Starts from which the bar meets the domain at some time in the shutter.
+  // Starts from which the bar meets the domain at some time in the shutter; a repeated bar's
+  // start matters only up to its period.
   const double first = low - bar.width - bar.speed, last = high;
-  BarTrial trial{c, s, first + (last - first) * rng.next_double(), 0};
+  const double start =
+      bar.period > 0 ? bar.period * rng.next_double() : first + (last - first) * rng.next_double();
+  BarTrial trial{c, s, start, 0};
   const SliceDensity density{low, std::min(std::abs(c), std::abs(s)),
                              std::max(std::abs(c), std::abs(s))};
   // Both factors are piecewise linear in u, so between their kinks the product is quadratic
   // and two-point Gauss–Legendre integrates it exactly; its nodes lie inside each piece, so a
   // still bar's jumps at the kinks do not matter.
-  const double start = trial.start, w = bar.width, v = bar.speed;
-  std::array<double, 8> kinks{low,   high,      low + density.a, low + density.b,
-                              start, start + w, start + v,       start + w + v};
+  const double w = bar.width, v = bar.speed;
+  const std::vector<double> starts = bar_starts(bar, start, low, high);
+  std::vector<double> kinks{low, high, low + density.a, low + density.b};
+  for (const double b : starts) kinks.insert(kinks.end(), {b, b + w, b + v, b + w + v});
   for (double& k : kinks) k = std::clamp(k, low, high);
   std::sort(kinks.begin(), kinks.end());
   const double node = 0.5 / std::numbers::sqrt3;
@@ -61,7 +88,9 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
     if (to <= from) continue;
     const double mid = 0.5 * (from + to), length = to - from;
     for (const double u : {mid - node * length, mid + node * length}) {
-      trial.exact += 0.5 * length * time_covered(bar, start, u) * density(u);
+      double covered = 0;
+      for (const double b : starts) covered += time_covered(bar, b, u);
+      trial.exact += 0.5 * length * covered * density(u);
     }
   }
   return trial;
@@ -72,36 +101,53 @@ PixelMotion bar_motion(const MovingBar& bar, const BarTrial& trial) {
   return {.slowest = bar.speed,
           .fastest = bar.speed,
           .heading_x = std::abs(trial.cos_angle),
-          .heading_y = std::abs(trial.sin_angle)};
+          .heading_y = std::abs(trial.sin_angle),
+          .heading_known = true,
+          .bar_width = bar.width,
+          .bar_period = bar.period};
 }
 
 double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint& p) {
   const double u = p.x * trial.cos_angle + p.y * trial.sin_angle - bar.speed * p.t;
+  if (bar.period > 0) {
+    const double into = u - trial.start;
+    return into - bar.period * std::floor(into / bar.period) <= bar.width ? 1 : 0;
+  }
   return u >= trial.start && u <= trial.start + bar.width ? 1 : 0;
 }
 
-std::vector<BarTrial> draw_bars(const MovingBar& bar, int trials) {
+std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
   std::vector<BarTrial> drawn;
-  for (int k = 0; k < trials; ++k) drawn.push_back(draw_bar(bar, pixel_key(2025, 1, k, 0)));
+  for (int k = first; k < first + count; ++k) {
+    drawn.push_back(draw_bar(bar, pixel_key(2025, 1, k, 0)));
+  }
   return drawn;
 }
 
-double moving_bar_mse(const Pattern& pattern, const MovingBar& bar,
-                      std::span<const BarTrial> trials, std::size_t n) {
+std::vector<double> moving_bar_squared_errors(const Pattern& pattern, const MovingBar& bar,
+                                              std::span<const BarTrial> trials, std::size_t n,
+                                              std::size_t first) {
   // Per thread, as the patterns' own scratch: no allocation per call once a size is seen.
   thread_local std::vector<SamplePoint> points;
   points.resize(n);
-  double sum = 0;
+  std::vector<double> squared;
   for (std::size_t k = 0; k < trials.size(); ++k) {
     const PixelMotion motion = bar_motion(bar, trials[k]);
-    const std::uint64_t key = pixel_key(2024, 1, static_cast<int>(k), static_cast<int>(n));
+    const std::uint64_t key = pixel_key(2024, 1, static_cast<int>(first + k), static_cast<int>(n));
     std::size_t placed = 0;
     pattern.generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
     double estimate = 0;
     for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, trials[k], points[i]);
     const double error = estimate / static_cast<double>(placed ? placed : 1) - trials[k].exact;
-    sum += error * error;
+    squared.push_back(error * error);
   }
+  return squared;
+}
+
+double moving_bar_mse(const Pattern& pattern, const MovingBar& bar,
+                      std::span<const BarTrial> trials, std::size_t n) {
+  double sum = 0;
+  for (const double e : moving_bar_squared_errors(pattern, bar, trials, n)) sum += e;
   return sum / static_cast<double>(trials.size());
 }
 

@@ -10,14 +10,18 @@
 namespace shutter {
 
 // A model of one pixel whose content moves, for the speed axis of `shutter convergence` and
-// for choosing between joint and padded points per speed (motion_shaped_pattern.h): a
-// bar `width` sample-domain widths wide crossing the domain at `speed` widths per shutter
-// interval, perpendicular to its edges (a spoke in front of its wheel's centre, a picket).
-// Each trial draws the bar's angle and where it starts, so that an estimate's error is
-// averaged over what a pixel can see; its exact value is a 1D integral.
+// for choosing between joint and padded points (motion_shaped_pattern.h): a bar `width`
+// sample-domain widths wide crossing the domain at `speed` widths per shutter interval,
+// perpendicular to its edges (a spoke in front of its wheel's centre, a picket), repeated every
+// `period` widths along its motion where that is not 0 (a fence's pickets). Each trial draws
+// where the bar starts and the angle of its motion, within [angle_min, angle_max] of the x axis
+// turned into any quadrant, so that an estimate's error is averaged over what a pixel can see;
+// its exact value is a 1D integral.
 struct MovingBar {
   double speed = 0;
   double width = 2;
+  double period = 0;
+  double angle_min = 0, angle_max = 1.5707963267948966;  // by default any angle
 };
 
 // One trial's bar, drawn from `key`, and its exact value over the unit cube.
@@ -36,9 +40,14 @@ double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint&
 // moving with the bar (Pattern::generate_moving_pixels). Deterministic: the trials' keys are
 // fixed.
 double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t n, int trials);
-// The same over trials drawn once (draw_bars), to judge several patterns on the same bars.
-std::vector<BarTrial> draw_bars(const MovingBar& bar, int trials);
+// Trials `first` to first + count - 1 of the fixed sequence that every judgement uses, drawn
+// once to judge several patterns on the same bars.
+std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first = 0);
 double moving_bar_mse(const Pattern& pattern, const MovingBar& bar,
                       std::span<const BarTrial> trials, std::size_t n);
+// Each trial's squared error, trials[i] being the pixel numbered first + i.
+std::vector<double> moving_bar_squared_errors(const Pattern& pattern, const MovingBar& bar,
+                                              std::span<const BarTrial> trials, std::size_t n,
+                                              std::size_t first = 0);
 
 }  // namespace shutter

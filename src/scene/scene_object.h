@@ -19,6 +19,9 @@ struct FilmMotion {
   // Whether the fastest part's edges run across its motion (a spoke's sides, a picket's), so
   // that its heading says which strata they cut; a texture's run every way.
   bool edges_across = true;
+  // The fastest part across its motion, in film pixels: bars this wide repeating this far
+  // apart (pickets, spokes), 0 for one bar; a width of 0 where it is not known.
+  double bar_width = 0, bar_period = 0;
 };
 
 // The motion of parts that all shift by `shift` on the film.
