@@ -72,11 +72,15 @@ TEST(SpaceTime, ShapedJitteredPutsOnePointInEachStratum) {
 }
 
 // For every pattern shaped to motion, the mean of a moving bar's estimate over many pixels is
-// its exact value within 3σ, at every speed.
+// its exact value within 3σ, at every speed, and for bars repeated along their motion (whose
+// model cells choose differently).
 TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
   constexpr int trials = 2000;
-  for (double speed : {0.0, 0.7, 4.0, 30.0}) {
-    const MovingBar bar{.speed = speed};
+  for (const MovingBar& bar :
+       {MovingBar{.speed = 0}, MovingBar{.speed = 0.7}, MovingBar{.speed = 4},
+        MovingBar{.speed = 30}, MovingBar{.speed = 0.9, .width = 0.3, .period = 0.8},
+        MovingBar{.speed = 3, .width = 0.5, .period = 1.3}}) {
+    const double speed = bar.speed;
     std::vector<BarTrial> bars;
     for (int k = 0; k < trials; ++k) bars.push_back(draw_bar(bar, pixel_key(7, 3, k, 0)));
     for (const std::string& name : patterns().names()) {

@@ -38,7 +38,9 @@ PixelMotion PixelMotionField::at(int px, int py, int side) const {
     motion.heading_y = std::abs(shift.y) / length;
     motion.heading_known = true;
   }
-  if (fastest_part.bar_width > 0) {
+  // The bars where the object knows them and the film scale there is finite.
+  if (fastest_part.bar_width > 0 && std::isfinite(fastest_part.bar_width) &&
+      std::isfinite(fastest_part.bar_period)) {
     motion.bar_width = fastest_part.bar_width / support;
     motion.bar_period = fastest_part.bar_period / support;
   }
