@@ -35,16 +35,32 @@ double time_covered(const MovingBar& bar, double start, double u) {
   return std::max(0.0, std::min(1.0, leave) - std::max(0.0, enter));
 }
 
-// The starts of the bars that can meet the span [low, high] during the shutter: one, or every
-// period of the repeated bar.
-std::vector<double> bar_starts(const MovingBar& bar, double start, double low, double high) {
-  if (bar.period <= 0) return {start};
-  std::vector<double> starts;
-  const double first = std::ceil((low - bar.width - bar.speed - start) / bar.period);
-  for (double k = first; start + k * bar.period <= high; ++k) {
-    starts.push_back(start + k * bar.period);
+// The same for bars repeating every period: the point is covered while (u - start - speed·t)
+// modulo the period is under the width, and the measure of {z in [0, x] : frac(z) < d} is
+// floor(x)·d + min(frac(x), d), so whatever the speed, it is two evaluations of that.
+double time_covered_repeated(const MovingBar& bar, double start, double u) {
+  const double d = bar.width / bar.period, z = (u - start) / bar.period;
+  if (bar.speed == 0) return z - std::floor(z) <= d ? 1 : 0;
+  auto covered_below = [d](double x) {
+    const double whole = std::floor(x);
+    return whole * d + std::min(x - whole, d);
+  };
+  const double periods = bar.speed / bar.period;  // that pass in the shutter
+  return (covered_below(z) - covered_below(z - periods)) / periods;
+}
+
+// Where along the normal, within [low, high], the covered time has a kink for the bar edge at
+// `edge` (its start, or past it by the width, the speed or both): there, or at every period
+// from there for repeated bars.
+void add_kinks(const MovingBar& bar, double edge, double low, double high,
+               std::vector<double>& kinks) {
+  if (bar.period <= 0) {
+    kinks.push_back(edge);
+    return;
   }
-  return starts;
+  for (double k = std::ceil((low - edge) / bar.period); edge + k * bar.period <= high; ++k) {
+    kinks.push_back(edge + k * bar.period);
+  }
 }
 
 // The angle of the bar's motion from `draw` in [0, 1): within [angle_min, angle_max] of an axis,
@@ -77,9 +93,8 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
   // and two-point Gauss–Legendre integrates it exactly; its nodes lie inside each piece, so a
   // still bar's jumps at the kinks do not matter.
   const double w = bar.width, v = bar.speed;
-  const std::vector<double> starts = bar_starts(bar, start, low, high);
   std::vector<double> kinks{low, high, low + density.a, low + density.b};
-  for (const double b : starts) kinks.insert(kinks.end(), {b, b + w, b + v, b + w + v});
+  for (const double offset : {0.0, w, v, w + v}) add_kinks(bar, start + offset, low, high, kinks);
   for (double& k : kinks) k = std::clamp(k, low, high);
   std::sort(kinks.begin(), kinks.end());
   const double node = 0.5 / std::numbers::sqrt3;
@@ -88,8 +103,8 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
     if (to <= from) continue;
     const double mid = 0.5 * (from + to), length = to - from;
     for (const double u : {mid - node * length, mid + node * length}) {
-      double covered = 0;
-      for (const double b : starts) covered += time_covered(bar, b, u);
+      const double covered =
+          bar.period > 0 ? time_covered_repeated(bar, start, u) : time_covered(bar, start, u);
       trial.exact += 0.5 * length * covered * density(u);
     }
   }
