@@ -55,7 +55,7 @@ TEST(Cli, HelpAndVersionSucceedAndHelpShowsEveryDefault) {
                             "--integrator TEXT:{pattern,adaptive,exact,vector-blur,taa}=pattern",
                             "--taa-blend FLOAT:FLOAT in [0.01 - 1]=0.1",
                             // The pattern the commands use, not the library's default.
-                            "larcher-pillichshammer,sobol}=sobol"}) {
+                            "larcher-pillichshammer,sobol,auto}=auto"}) {
     EXPECT_NE(help.output.find(shown), std::string::npos) << shown << "\n" << help.output;
   }
 }

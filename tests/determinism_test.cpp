@@ -13,12 +13,12 @@
 namespace shutter {
 namespace {
 
-std::vector<Image> render_frames(const Scene& scene, const std::string& pattern_name,
-                                 double shutter_angle, int threads) {
+std::vector<Image> render_frames(const Scene& scene, const PatternSpec& spec, double shutter_angle,
+                                 int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   EmbreeDevice device;
   SceneGeometry geometry(device, scene);
-  const auto pattern = make_pattern({.name = pattern_name, .dims = 3});
+  const auto pattern = make_pattern(spec);
   BoxFilter filter;
   FrameRenderer renderer(geometry, *pattern, filter,
                          {.width = 70, .height = 42, .samples_per_pixel = 8, .seed = 5,
@@ -32,11 +32,14 @@ class Determinism : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Determinism, OneAndTwoThreadsGiveBitIdenticalFrames) {
   const Scene scene = load_scene(testing::source_path("scenes/" + GetParam() + ".toml"));
-  for (const char* pattern : {"random", "jittered"}) {
-    const auto one = render_frames(scene, pattern, 360, 1);
-    const auto two = render_frames(scene, pattern, 360, 2);
+  // The default, auto shaped to motion, measures its model's verdicts on whichever thread
+  // first asks for a cell.
+  for (const PatternSpec& spec : {PatternSpec{.name = "random"}, PatternSpec{.name = "jittered"},
+                                  PatternSpec{.name = "auto", .space_time = SpaceTime::Motion}}) {
+    const auto one = render_frames(scene, spec, 360, 1);
+    const auto two = render_frames(scene, spec, 360, 2);
     for (std::size_t f = 0; f < one.size(); ++f) {
-      EXPECT_TRUE(one[f] == two[f]) << pattern << " frame " << f;
+      EXPECT_TRUE(one[f] == two[f]) << spec.name << " frame " << f;
     }
   }
 }

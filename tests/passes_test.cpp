@@ -336,7 +336,8 @@ TEST(Passes, CommandRefusesThemForAVideoOrAnUnknownName) {
 TEST(Passes, CommandWritesThemBesideTheSameBeauty) {
   testing::TempDir dir;
   const std::string render = "render " + testing::source_path("scenes/wagon_wheel.toml") +
-                             " -q --frames 40 --resolution 48x27 --shutter-angle 180 -o ";
+                             " -q --frames 40 --resolution 48x27 --shutter-angle 180 "
+                             "--pattern sobol -o ";
   ASSERT_EQ(testing::run_shutter(render + dir / "p_%04d.exr" +
                                  " --passes beauty,vectors,cryptomatte,samples,depth")
                 .status,

@@ -19,6 +19,8 @@
 #include "render/exact_renderer.h"
 #include "render/frame_renderer.h"
 #include "render/pixel_motion_field.h"
+#include "sampling/auto_pattern.h"
+#include "sampling/model_verdicts.h"
 #include "sampling/motion_shaped_pattern.h"
 #include "sampling/moving_bar.h"
 #include "sampling/pattern_factory.h"
@@ -165,7 +167,7 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
   const auto padded = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Padded});
   using Shape = MotionShapedPattern::Shape;
   auto model_says = [&](const PixelMotion& motion) {
-    const MovingBar bar = MotionShapedPattern::model_bar(motion);
+    const MovingBar bar = ModelVerdicts::model_bar(motion);
     const auto trials = draw_bars(bar, 1024);
     return moving_bar_mse(*joint, bar, trials, 16) <= moving_bar_mse(*padded, bar, trials, 16)
                ? Shape::Joint
@@ -195,6 +197,47 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
       EXPECT_EQ(shaped.shape_for(16, m), model_says(m)) << speed << " " << width;
     }
   }
+}
+
+// auto is Sobol' wherever nothing moves; a moving pixel takes Hammersley's points where the
+// model finds them the more accurate for what moves there: thin pickets moving a tenth of a
+// domain along x, where Hammersley's i/n lattice runs, but not a wide bar moving fast across
+// the diagonal.
+TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
+  const auto pattern = make_pattern({.name = "auto", .space_time = SpaceTime::Motion});
+  const auto& automatic = dynamic_cast<const AutoPattern&>(*pattern);
+  const auto sobol = make_pattern({.name = "sobol", .space_time = SpaceTime::Motion});
+  const auto hammersley = make_pattern({.name = "hammersley", .space_time = SpaceTime::Motion});
+  std::vector<SamplePoint> a(64), b(64);
+  for (std::uint64_t key : {1u, 2u}) {
+    ASSERT_EQ(pattern->generate(key, a), 64u);
+    ASSERT_EQ(sobol->generate(key, b), 64u);
+    EXPECT_EQ(a, b);
+    ASSERT_EQ(pattern->generate_moving(key, {}, a), 64u);
+    EXPECT_EQ(a, b);
+  }
+  auto model_prefers_hammersley = [&](const PixelMotion& motion) {
+    const MovingBar bar = ModelVerdicts::model_bar(motion);
+    const auto trials = draw_bars(bar, 1024);
+    return moving_bar_mse(*hammersley, bar, trials, 64) < moving_bar_mse(*sobol, bar, trials, 64);
+  };
+  const PixelMotion pickets{.slowest = 0.1,
+                            .fastest = 0.1,
+                            .heading_x = 1,
+                            .heading_y = 0,
+                            .heading_known = true,
+                            .bar_width = 0.044,
+                            .bar_period = 0.11};
+  const PixelMotion diagonal_bar{.slowest = 16,
+                                 .fastest = 16,
+                                 .heading_x = 0.7071,
+                                 .heading_y = 0.7071,
+                                 .heading_known = true};
+  EXPECT_TRUE(model_prefers_hammersley(pickets));
+  EXPECT_EQ(automatic.chosen(64, pickets).name(), "hammersley");
+  EXPECT_FALSE(model_prefers_hammersley(diagonal_bar));
+  EXPECT_EQ(automatic.chosen(64, diagonal_bar).name(), "sobol");
+  EXPECT_EQ(automatic.chosen(64, {}).name(), "sobol");
 }
 
 // The fence tells each pixel what moves through it: its pickets, as wide and as far apart as
@@ -265,15 +308,15 @@ TEST(SpaceTime, PixelMotionFollowsTheWheel) {
   EXPECT_TRUE(field.at(5, 5, 4).still());
 }
 
-// `--spp N` alone samples the way the bench finds best: Sobol' points, shaped to motion.
-TEST(SpaceTime, TheCommandsDefaultToSobolShapedToMotion) {
+// `--spp N` alone samples the way the bench finds best: auto, shaped to motion.
+TEST(SpaceTime, TheCommandsDefaultToAutoShapedToMotion) {
   const testing::TempDir dir;
   const auto r = testing::run_shutter("render " + testing::source_path("scenes/wagon_wheel.toml") +
                                       " --frames 0 --spp 4 " + "--resolution 32x18 -q -o " +
                                       (dir / "f_%d.exr") + " --stats " + (dir / "s.json"));
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string stats = testing::read_file(dir / "s.json");
-  EXPECT_NE(stats.find("\"pattern\": \"sobol\""), std::string::npos) << stats;
+  EXPECT_NE(stats.find("\"pattern\": \"auto\""), std::string::npos) << stats;
   EXPECT_NE(stats.find("\"space_time\": \"motion\""), std::string::npos) << stats;
 }
 

@@ -5,7 +5,7 @@ namespace shutter {
 void add_pattern_options(CLI::App& command, PatternSpec& spec) {
   // The commands sample the way the bench finds best (docs/performance.md); the library makes
   // what it is asked. Set before the option is made, whose help captures the default then.
-  spec.name = "sobol";
+  spec.name = "auto";
   spec.space_time = SpaceTime::Motion;
   command.add_option("--pattern", spec.name, "Sampling pattern. " + patterns().help())
       ->check(CLI::IsMember(patterns().names()))

@@ -2,10 +2,8 @@
 
 #include <cstdint>
 #include <memory>
-#include <shared_mutex>
-#include <unordered_map>
 
-#include "sampling/moving_bar.h"
+#include "sampling/model_verdicts.h"
 #include "sampling/pattern.h"
 
 namespace shutter {
@@ -16,10 +14,7 @@ namespace shutter {
 //     pixel where parts move at different speeds (a spoke passing the still rim) gets the
 //     padded points, which stratify space and time each fully.
 //   - Any other pattern gives a pixel its joint or its padded points, whichever the moving-bar
-//     model (sampling/moving_bar.h) finds the more accurate for n points moving as the pixel's
-//     fastest part does: its speed, heading, bars' width and their spacing, each rounded to
-//     one of a few model values (a model cell). Measured on fixed trials when a render first
-//     asks for a cell, then kept: so the choice is the same whatever asked before.
+//     model finds the more accurate for what moves there (sampling/model_verdicts.h).
 // The renderer asks only under an open shutter: an instantaneous one gets the joint points.
 class MotionShapedPattern final : public Pattern {
  public:
@@ -47,17 +42,10 @@ class MotionShapedPattern final : public Pattern {
   enum class Shape { Joint, Shaped, Padded };
   Shape shape_for(std::size_t n, const PixelMotion& motion) const;
 
-  // The model bar for n points moving as `motion` says: the cell whose decision it takes.
-  static MovingBar model_bar(const PixelMotion& motion);
-
  private:
-  bool joint_wins(std::size_t n, const PixelMotion& motion) const;
-
   std::unique_ptr<Pattern> joint_, padded_;
   bool shapes_;
-  // Per model cell: whether the joint points are the more accurate.
-  mutable std::shared_mutex cells_mutex_;
-  mutable std::unordered_map<std::uint64_t, bool> joint_wins_;
+  ModelVerdicts joint_or_padded_;
 };
 
 }  // namespace shutter

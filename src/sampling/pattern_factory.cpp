@@ -1,6 +1,7 @@
 #include "sampling/pattern_factory.h"
 
 #include "core/error.h"
+#include "sampling/auto_pattern.h"
 #include "sampling/designed_patterns.h"
 #include "sampling/low_discrepancy_patterns.h"
 #include "sampling/motion_shaped_pattern.h"
@@ -64,6 +65,14 @@ std::unique_ptr<Pattern> plain(const PatternSpec&, int dims) {
   return std::make_unique<P>(dims);
 }
 
+// auto: Sobol' in every mode but motion, where a moving pixel may take Hammersley's points.
+std::unique_ptr<Pattern> make_auto_motion_shaped(const PatternSpec& spec) {
+  PatternSpec usual = spec, lattice = spec;
+  usual.name = "sobol";
+  lattice.name = "hammersley";
+  return std::make_unique<AutoPattern>(make_pattern(usual), make_pattern(lattice));
+}
+
 }  // namespace
 
 const NamedTable<PatternEntry>& patterns() {
@@ -88,7 +97,11 @@ const NamedTable<PatternEntry>& patterns() {
        {"halton", "radical inverses in bases 2, 3 and 5, progressive", constructed<make_halton>},
        {"larcher-pillichshammer", "i/n beside the Larcher-Pillichshammer radical inverse",
         constructed<make_larcher_pillichshammer>},
-       {"sobol", "Sobol' points, Owen-scrambled, progressive", constructed<make_sobol>}});
+       {"sobol", "Sobol' points, Owen-scrambled, progressive", constructed<make_sobol>},
+       {"auto",
+        "sobol, but under --space-time motion a moving pixel takes hammersley's points where "
+        "the moving-bar model finds them the more accurate for what moves there",
+        constructed<make_sobol>, make_auto_motion_shaped}});
   return table;
 }
 
@@ -101,6 +114,9 @@ std::unique_ptr<Pattern> make_pattern(const PatternSpec& spec) {
     throw InputError("--padded makes a 3D pattern: it needs --dims 3");
   }
   if (spec.dims == 2 || spec.space_time == SpaceTime::Cube) return entry.make(spec, spec.dims);
+  if (spec.space_time == SpaceTime::Motion && entry.make_motion_shaped) {
+    return entry.make_motion_shaped(spec);
+  }
   auto padded = std::make_unique<PaddedPattern>(entry.make(spec, 2));
   if (spec.space_time == SpaceTime::Padded) return padded;
   return std::make_unique<MotionShapedPattern>(entry.make(spec, 3), std::move(padded));

@@ -25,11 +25,13 @@ struct PatternSpec {
 };
 
 // A pattern of the table: its name, help line, and how to make it in 2 or 3 dimensions from a
-// spec (which it checks for the parameters it reads).
+// spec (which it checks for the parameters it reads); and, for a pattern that shapes itself
+// to motion other than by choosing between its joint and padded points, how to make that.
 struct PatternEntry {
   std::string name;
   std::string help;
   std::function<std::unique_ptr<Pattern>(const PatternSpec&, int dims)> make;
+  std::function<std::unique_ptr<Pattern>(const PatternSpec&)> make_motion_shaped = nullptr;
 };
 
 // Every pattern make_pattern() knows, in the order help text lists them: --pattern.
