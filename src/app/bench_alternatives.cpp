@@ -94,8 +94,8 @@ void run_alternatives_bench(const BenchOptions& o) {
   std::ostringstream table, csv;
   table << "# shutter bench --alternatives: 180-degree box shutter, frames 16-23 (TAA's history "
            "from frame 0), RMSE and flicker against the exact reference, seconds a frame the "
-           "faster of two passes; supersampling is the default pattern (Sobol' shaped to "
-           "motion) at the most samples a pixel that take no longer than the method\n\n"
+           "faster of two passes; supersampling is Sobol' shaped to motion at the most "
+           "samples a pixel that take no longer than the method\n\n"
            "| scene | motion | method | s/frame | RMSE | flicker | supersampling at equal time "
            "| its RMSE | its flicker | lower RMSE | lower flicker |\n"
            "|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -49,7 +49,8 @@ Matrix make_matrix(bool full) {
   std::vector<Line> lines = {{"regular", SpaceTime::Motion},
                              {"random", SpaceTime::Motion},
                              {"n-rooks", SpaceTime::Motion},
-                             {"halton", SpaceTime::Motion}};
+                             {"halton", SpaceTime::Motion},
+                             {"auto", SpaceTime::Motion}};
   if (full) {
     lines = {};
     for (const auto& name : patterns().names()) lines.push_back({name, SpaceTime::Motion});

@@ -155,7 +155,7 @@ struct ShutterMethod {
   bool powers_of_two;  // the option takes nothing else
 };
 constexpr ShutterMethod shutter_methods[] = {
-    {"default", "", "--spp", 1, 65536, false},  // Sobol' shaped to motion
+    {"default", "", "--spp", 1, 65536, false},  // auto, shaped to motion
     {"jittered", "--pattern jittered", "--spp", 1, 65536, false},
     {"adaptive-progressive-sobol", "--integrator adaptive --refiner progressive --pattern sobol",
      "--max-spp", 4, 65536, false},
