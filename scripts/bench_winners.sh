@@ -3,13 +3,13 @@
 # table. Per scene and budget: the run with the lowest RMSE among those within the budget, the
 # runs within 5% of it, and how much higher the RMSE of the best run is that is neither a
 # stratified pattern sampling space and time together (jittered, semi-jittered, n-rooks,
-# multi-jittered or a low-discrepancy set, as cubes or shaped to motion, not padded) nor
-# adaptive.
+# multi-jittered or a low-discrepancy set, auto among them, as cubes or shaped to motion, not
+# padded) nor adaptive.
 # Usage: scripts/bench_winners.sh [docs/bench/bench-full.csv]
 set -euo pipefail
 csv=${1:-docs/bench/bench-full.csv}
 stratified='^(jittered|semi-jittered|n-rooks|multi-jittered|hammersley|halton|'
-stratified+='larcher-pillichshammer|sobol)$'
+stratified+='larcher-pillichshammer|sobol|auto)$'
 awk -F, -v stratified="$stratified" '
   NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
   {

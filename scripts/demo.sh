@@ -38,7 +38,7 @@ common=(--resolution 640x360 -q)
 
 # The four ways every scene is shown: instantaneous at 1 spp; a 360° box shutter with regular
 # samples (the lecture's lattice, as space-time cubes); the same with the default space-time
-# samples (Sobol' points shaped to each pixel's motion); a tent over two frame intervals.
+# samples (auto's points shaped to each pixel's motion); a tent over two frame intervals.
 # Lossless intermediates, so every video is encoded once from exact frames.
 render_four_ways() {  # scene, prefix of the outputs in $work
   local scene=$1 prefix=$2
@@ -58,8 +58,8 @@ render_four_ways() {  # scene, prefix of the outputs in $work
 }
 labels=(--label "instantaneous shutter, 1 spp"
         --label "360 deg box shutter, 16 regular samples"
-        --label "360 deg box shutter, 16 Sobol' (x,y,t)"
-        --label "tent shutter over 2 frames, 16 Sobol'")
+        --label "360 deg box shutter, 16 (x,y,t) samples"
+        --label "tent shutter over 2 frames, 16 (x,y,t) samples")
 
 # The videos people download: encoded after the renders, with no render to share the cores
 # with, so at x264's veryfast (files about half the size of the default ultrafast's).
@@ -85,7 +85,7 @@ say "encoding videos/alternatives_demo.mp4 (what people use instead, four panels
   --label "instantaneous shutter, 1 spp" \
   --label "vector blur of a 4-spp instant, 360 deg" \
   --label "TAA, 1 jittered spp a frame" \
-  --label "360 deg box shutter, 16 Sobol' (x,y,t)" -o videos/alternatives_demo.mp4
+  --label "360 deg box shutter, 16 (x,y,t) samples" -o videos/alternatives_demo.mp4
 
 say "measuring the apparent speed and contrast, and charting them"
 for method in instantaneous regular sobol tent; do

@@ -20,5 +20,5 @@ set samples 2000
 plot alias(x) with lines lw 2 lc rgb "#888888" title "prediction: (kw - F round(kw/F)) / k", \
      dir."/instantaneous.csv" using 2:($8 > 0 ? $4 : 1/0) every ::1 with points pt 7 ps 0.6 lc rgb "#d62728" title "instantaneous, 1 spp", \
      dir."/regular.csv" using 2:($8 > 0 ? $4 : 1/0) every ::1 with points pt 5 ps 0.5 lc rgb "#ff7f0e" title "360° box, regular 16 spp", \
-     dir."/sobol.csv" using 2:($8 > 0 ? $4 : 1/0) every ::1 with points pt 9 ps 0.6 lc rgb "#1f77b4" title "360° box, Sobol' 16 spp", \
-     dir."/tent.csv" using 2:($8 > 0 ? $4 : 1/0) every ::1 with points pt 13 ps 0.6 lc rgb "#2ca02c" title "tent, 2 frames, Sobol' 16 spp"
+     dir."/sobol.csv" using 2:($8 > 0 ? $4 : 1/0) every ::1 with points pt 9 ps 0.6 lc rgb "#1f77b4" title "360° box, 16 spp", \
+     dir."/tent.csv" using 2:($8 > 0 ? $4 : 1/0) every ::1 with points pt 13 ps 0.6 lc rgb "#2ca02c" title "tent, 2 frames, 16 spp"

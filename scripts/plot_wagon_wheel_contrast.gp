@@ -22,6 +22,6 @@ plot c0 + db(sinc(spokes * x / fps)) with lines lw 2 lc rgb "#1f77b4" dt 2 title
      c0 + db(sinc(spokes * x / fps)**2) with lines lw 2 lc rgb "#2ca02c" dt 2 title "tent, two frames: sinc(kw/F)^2", \
      dir."/instantaneous.csv" using 2:6 every ::1 with points pt 7 ps 0.6 lc rgb "#d62728" title "instantaneous, 1 spp", \
      dir."/regular.csv" using 2:6 every ::1 with points pt 5 ps 0.5 lc rgb "#ff7f0e" title "360° box, regular 16 spp", \
-     dir."/sobol.csv" using 2:6 every ::1 with points pt 9 ps 0.6 lc rgb "#1f77b4" title "360° box, Sobol' 16 spp", \
-     dir."/tent.csv" using 2:6 every ::1 with points pt 13 ps 0.6 lc rgb "#2ca02c" title "tent, 2 frames, Sobol' 16 spp", \
-     dir."/sobol.csv" using 2:7 every ::1 with points pt 1 ps 0.4 lc rgb "#aaaaaa" title "analyser's noise (Sobol')"
+     dir."/sobol.csv" using 2:6 every ::1 with points pt 9 ps 0.6 lc rgb "#1f77b4" title "360° box, 16 spp", \
+     dir."/tent.csv" using 2:6 every ::1 with points pt 13 ps 0.6 lc rgb "#2ca02c" title "tent, 2 frames, 16 spp", \
+     dir."/sobol.csv" using 2:7 every ::1 with points pt 1 ps 0.4 lc rgb "#aaaaaa" title "analyser's noise (360° box)"
