@@ -156,6 +156,26 @@ TEST(SpaceTime, ShapedStrataBeatCubesAndPaddingWhereTheModelPredicts) {
   }
 }
 
+// Whether the model, on all 1024 trials of the cell `motion` falls in, finds `first` at least as
+// accurate as `second` for n points: what ModelVerdicts decides, without its early stop.
+bool model_prefers(const Pattern& first, const Pattern& second, std::size_t n,
+                   const PixelMotion& motion) {
+  const MovingBar bar = ModelVerdicts::model_bar(motion);
+  const auto trials = draw_bars(bar, 1024);
+  return moving_bar_mse(first, bar, trials, n) <= moving_bar_mse(second, bar, trials, n);
+}
+
+// A motion along x, its content being bars of this width repeating this far apart.
+PixelMotion along_x(double speed, double bar_width, double bar_period) {
+  return {.slowest = speed,
+          .fastest = speed,
+          .heading_x = 1,
+          .heading_y = 0,
+          .heading_known = true,
+          .bar_width = bar_width,
+          .bar_period = bar_period};
+}
+
 // A pattern that does not shape its own strata takes joint or padded points as the moving-bar
 // model finds for the cell of what moves: thin pickets repeating about as far as they move
 // (the picket fence) want joint points, where one wide bar crossing many domains wants padded
@@ -167,19 +187,9 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
   const auto padded = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Padded});
   using Shape = MotionShapedPattern::Shape;
   auto model_says = [&](const PixelMotion& motion) {
-    const MovingBar bar = ModelVerdicts::model_bar(motion);
-    const auto trials = draw_bars(bar, 1024);
-    return moving_bar_mse(*joint, bar, trials, 16) <= moving_bar_mse(*padded, bar, trials, 16)
-               ? Shape::Joint
-               : Shape::Padded;
+    return model_prefers(*joint, *padded, 16, motion) ? Shape::Joint : Shape::Padded;
   };
-  const PixelMotion pickets{.slowest = 2,
-                            .fastest = 2,
-                            .heading_x = 1,
-                            .heading_y = 0,
-                            .heading_known = true,
-                            .bar_width = 0.87,
-                            .bar_period = 2.17};
+  const PixelMotion pickets = along_x(2, 0.87, 2.17);
   PixelMotion one_bar = pickets;
   one_bar.slowest = one_bar.fastest = 16;
   one_bar.bar_width = 2;
@@ -217,17 +227,9 @@ TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
     EXPECT_EQ(a, b);
   }
   auto model_prefers_hammersley = [&](const PixelMotion& motion) {
-    const MovingBar bar = ModelVerdicts::model_bar(motion);
-    const auto trials = draw_bars(bar, 1024);
-    return moving_bar_mse(*hammersley, bar, trials, 64) < moving_bar_mse(*sobol, bar, trials, 64);
+    return !model_prefers(*sobol, *hammersley, 64, motion);
   };
-  const PixelMotion pickets{.slowest = 0.1,
-                            .fastest = 0.1,
-                            .heading_x = 1,
-                            .heading_y = 0,
-                            .heading_known = true,
-                            .bar_width = 0.044,
-                            .bar_period = 0.11};
+  const PixelMotion pickets = along_x(0.1, 0.044, 0.11);
   const PixelMotion diagonal_bar{.slowest = 16,
                                  .fastest = 16,
                                  .heading_x = 0.7071,

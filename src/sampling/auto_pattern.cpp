@@ -28,8 +28,7 @@ void AutoPattern::generate_moving_pixels(std::span<const std::uint64_t> keys,
                                          std::span<std::size_t> placed) const {
   if (keys.empty()) return;
   const std::size_t n = out.size() / keys.size();
-  // Pixels that move alike (a packet, as the renderer asks) go to one pattern at once.
-  if (std::ranges::all_of(motions, [&](const PixelMotion& m) { return m == motions[0]; })) {
+  if (move_alike(motions)) {
     return chosen(n, motions[0]).generate_moving_pixels(keys, motions, out, placed);
   }
   for (std::size_t p = 0; p < keys.size(); ++p) {

@@ -46,8 +46,7 @@ void MotionShapedPattern::generate_moving_pixels(std::span<const std::uint64_t> 
                                                  std::span<std::size_t> placed) const {
   if (keys.empty()) return;
   const std::size_t n = out.size() / keys.size();
-  // Pixels that move alike (a packet, as the renderer asks) go to one construction at once.
-  if (std::ranges::all_of(motions, [&](const PixelMotion& m) { return m == motions[0]; })) {
+  if (move_alike(motions)) {
     switch (shape_for(n, motions[0])) {
       case Shape::Joint:
         return joint_->generate_pixels(keys, out, placed);
