@@ -56,7 +56,13 @@ ModelCell model_cell(const PixelMotion& motion) {
     if (speed >= still_below) cell.speed = std::min(speed, fastest);
   }
   cell.width = std::clamp(exponent_of(motion.bar_width), narrowest, widest);
-  if (motion.bar_period > 0 && motion.bar_period < 1.5 * value_of(longest_period)) {
+  // Bars repeat in the model only where a second one can meet the domain during the shutter
+  // (its extent along any normal is at most √2): farther apart, the pixel sees one bar, and
+  // the cell need not follow the spacing (a wheel's spokes far from its hub, whose spacing and
+  // speed both grow with the radius, would otherwise make new cells as the wheel speeds up).
+  const double reach = std::numbers::sqrt2 + motion.bar_width + motion.fastest;
+  if (motion.bar_period > 0 && motion.bar_period < reach &&
+      motion.bar_period < 1.5 * value_of(longest_period)) {
     cell.period = std::max(exponent_of(motion.bar_period), cell.width + 1);
   }
   if (motion.heading_known) {
