@@ -26,7 +26,7 @@ else()
 endif()
 
 shutter_module(core)
-shutter_module(sampling DEPENDS shutter_core)
+shutter_module(sampling DEPENDS shutter_core TBB::tbb)
 shutter_module(filter DEPENDS shutter_core)
 shutter_module(scene DEPENDS shutter_core shutter_toml)
 shutter_module(render DEPENDS shutter_sampling shutter_filter shutter_scene embree TBB::tbb)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <numbers>
 
 namespace shutter {
@@ -113,14 +112,11 @@ bool ModelVerdicts::first_wins(const Pattern& first, const Pattern& second, std:
   const ModelCell cell = model_cell(motion);
   const std::size_t points = model_points(n);
   const std::uint64_t key = cell.key(points);
-  {
-    std::shared_lock lock(mutex_);
-    if (const auto it = verdicts_.find(key); it != verdicts_.end()) return it->second;
-  }
-  // Outside the lock: two threads asking at once both measure, on the same fixed trials, and
-  // find the same. The trials come in rounds, ending once the two estimates' paired difference
-  // in squared error is three standard errors from 0: a clear cell costs two rounds, a close
-  // one all its trials (where either choice is about as good).
+  if (const auto it = verdicts_.find(key); it != verdicts_.end()) return it->second;
+  // Two threads asking at once both measure, on the same fixed trials, and find the same. The
+  // trials come in rounds, ending once the two estimates' paired difference in squared error is
+  // three standard errors from 0: a clear cell costs two rounds, a close one all its trials (where
+  // either choice is about as good).
   const MovingBar bar = cell.bar();
   constexpr int round = 128;
   const int trials = model_trials(n);
@@ -140,7 +136,6 @@ bool ModelVerdicts::first_wins(const Pattern& first, const Pattern& second, std:
     if (judged >= 2 * round && mean * mean * judged > 9 * variance) break;
   }
   const bool wins = sum <= 0;
-  std::unique_lock lock(mutex_);
   verdicts_.emplace(key, wins);
   return wins;
 }

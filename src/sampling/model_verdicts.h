@@ -1,9 +1,9 @@
 #pragma once
 
+#include <tbb/concurrent_unordered_map.h>
+
 #include <cstddef>
 #include <cstdint>
-#include <shared_mutex>
-#include <unordered_map>
 
 #include "sampling/moving_bar.h"
 #include "sampling/pattern.h"
@@ -25,8 +25,9 @@ class ModelVerdicts {
   static MovingBar model_bar(const PixelMotion& motion);
 
  private:
-  mutable std::shared_mutex mutex_;
-  mutable std::unordered_map<std::uint64_t, bool> verdicts_;
+  // Filled once per cell and read for every packet: a map whose reads write nothing shared (a
+  // reader-writer lock's count would move between the cores at every packet).
+  mutable tbb::concurrent_unordered_map<std::uint64_t, bool> verdicts_;
 };
 
 }  // namespace shutter
