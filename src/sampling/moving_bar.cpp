@@ -142,9 +142,11 @@ std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
 std::vector<double> moving_bar_squared_errors(const Pattern& pattern, const MovingBar& bar,
                                               std::span<const BarTrial> trials, std::size_t n,
                                               std::size_t first) {
-  // Per thread, as the patterns' own scratch: no allocation per call once a size is seen.
-  thread_local std::vector<SamplePoint> points;
-  points.resize(n);
+  // A scratch of this call's own, not a thread's: asking a pattern for a moving pixel's points
+  // may measure a model cell of its own (sampling/model_verdicts.h), which comes back here on
+  // the same thread while this call's points are being written. One allocation a call, which
+  // judges a round of trials.
+  std::vector<SamplePoint> points(n);
   std::vector<double> squared;
   for (std::size_t k = 0; k < trials.size(); ++k) {
     const PixelMotion motion = bar_motion(bar, trials[k]);
