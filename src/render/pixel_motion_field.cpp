@@ -13,8 +13,8 @@ PixelMotionField::PixelMotionField(const Scene& scene, const Camera& film,
 
 PixelMotion PixelMotionField::at(int px, int py, int side) const {
   const double half = 0.5 * side;
-  double slowest = std::numeric_limits<double>::infinity(), fastest = 0;
-  FilmMotion fastest_part;
+  double slowest = std::numeric_limits<double>::infinity();
+  FilmMotion fastest_part;  // the one moving fastest; still, 0, if none moves
   for (const auto& object : scene_.objects) {
     // Anything within the block's filter squares: out to their corners.
     const auto motion = object->film_motion(film_, {px + half, py + half},
@@ -22,15 +22,12 @@ PixelMotion PixelMotionField::at(int px, int py, int side) const {
                                             interval_.open, interval_.close, scene_.duration());
     if (!motion) continue;
     slowest = std::min(slowest, motion->slowest);
-    if (motion->fastest > fastest) {
-      fastest = motion->fastest;
-      fastest_part = *motion;
-    }
+    if (motion->fastest > fastest_part.fastest) fastest_part = *motion;
   }
-  if (fastest == 0) return {};
+  if (fastest_part.fastest == 0) return {};
   // In widths of the sample domain, the filter's support.
   const double support = 2 * filter_radius_;
-  PixelMotion motion{.slowest = slowest / support, .fastest = fastest / support};
+  PixelMotion motion{.slowest = slowest / support, .fastest = fastest_part.fastest / support};
   if (fastest_part.edges_across) {
     const Point2 shift = fastest_part.shift;
     const double length = std::hypot(shift.x, shift.y);

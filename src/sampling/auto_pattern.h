@@ -12,7 +12,7 @@ namespace shutter {
 // accurate for what moves there (sampling/model_verdicts.h), each shaped to motion as its
 // pattern is. Hammersley's i/n coordinate is a lattice, which integrates content moving
 // along an axis (a fence's pickets) better than Sobol's scrambled points; across an axis, or
-// on the slow wheel, Sobol' is the better (docs/sampling.md, Where the default trails).
+// on the slow wheel, Sobol' is the better (docs/sampling.md, The default: auto).
 // A still pixel, an instantaneous shutter and the refiners' progressive sets get Sobol's
 // points.
 class AutoPattern final : public Pattern {

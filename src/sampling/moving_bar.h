@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -21,7 +22,7 @@ struct MovingBar {
   double speed = 0;
   double width = 2;
   double period = 0;
-  double angle_min = 0, angle_max = 1.5707963267948966;  // by default any angle
+  double angle_min = 0, angle_max = std::numbers::pi / 2;  // by default any angle
 };
 
 // One trial's bar, drawn from `key`, and its exact value over the unit cube.
