@@ -90,12 +90,12 @@ TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
       std::vector<SamplePoint> points(16);
       double sum = 0, squares = 0;
       for (int k = 0; k < trials; ++k) {
-        const PixelMotion motion = bar_motion(bar, bars[k]);
+        const PixelMotion motion = bar_motion(bars[k]);
         const std::uint64_t key = pixel_key(8, 3, k, 1);
         std::size_t placed = 0;
         pattern->generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
         double estimate = 0;
-        for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, bars[k], points[i]);
+        for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bars[k], points[i]);
         const double error = estimate / static_cast<double>(placed) - bars[k].exact;
         sum += error;
         squares += error * error;
@@ -128,7 +128,7 @@ TEST(SpaceTime, RepeatedBarsIntegrateExactlyAtTheirAngles) {
       for (int i = 0; i < side; ++i) {
         for (int j = 0; j < side; ++j) {
           for (int k = 0; k < slabs; ++k) {
-            sum += bar_value(bar, trial, {(i + 0.5) / side, (j + 0.5) / side, (k + 0.5) / slabs});
+            sum += bar_value(trial, {(i + 0.5) / side, (j + 0.5) / side, (k + 0.5) / slabs});
           }
         }
       }
@@ -156,13 +156,56 @@ TEST(SpaceTime, ShapedStrataBeatCubesAndPaddingWhereTheModelPredicts) {
   }
 }
 
-// Whether the model, on all 1024 trials of the cell `motion` falls in, finds `first` at least as
-// accurate as `second` for n points: what ModelVerdicts decides, without its early stop.
-bool model_prefers(const Pattern& first, const Pattern& second, std::size_t n,
-                   const PixelMotion& motion) {
+// A bar with spreads gives each trial a bar of its own within them: its width and its ratio of
+// period to width within half the size spread either side, its periods passing in the shutter
+// within half the speed spread; each trial's exact value is its own bar's.
+TEST(SpaceTime, SpreadBarsDrawEachTrialsOwnBarWithinThem) {
+  const MovingBar bar{
+      .speed = 1.1, .width = 0.3, .period = 0.8, .size_spread = 0.5, .speed_spread = 0.125};
+  auto within = [](double value, double about, double spread) {
+    const double octaves = std::log2(value / about);
+    return octaves >= -0.5 * spread - 1e-12 && octaves <= 0.5 * spread + 1e-12;
+  };
+  double lowest_width = bar.width, highest_width = bar.width;
+  for (const BarTrial& trial : draw_bars(bar, 256)) {
+    EXPECT_TRUE(within(trial.bar.width, bar.width, bar.size_spread));
+    EXPECT_TRUE(
+        within(trial.bar.period / trial.bar.width, bar.period / bar.width, bar.size_spread));
+    EXPECT_TRUE(
+        within(trial.bar.speed / trial.bar.period, bar.speed / bar.period, bar.speed_spread));
+    EXPECT_EQ(trial.bar.size_spread, 0);
+    lowest_width = std::min(lowest_width, trial.bar.width);
+    highest_width = std::max(highest_width, trial.bar.width);
+  }
+  EXPECT_LT(highest_width / lowest_width, std::exp2(bar.size_spread));
+  EXPECT_GT(highest_width / lowest_width, std::exp2(0.9 * bar.size_spread));
+  const BarTrial trial = draw_bar(bar, 5);
+  constexpr int side = 200, slabs = 64;
+  double sum = 0;
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      for (int k = 0; k < slabs; ++k) {
+        sum += bar_value(trial, {(i + 0.5) / side, (j + 0.5) / side, (k + 0.5) / slabs});
+      }
+    }
+  }
+  EXPECT_NEAR(trial.exact, sum / (side * side * slabs), 2e-3);
+}
+
+// The candidate the model, on all 1024 trials of the cell `motion` falls in, finds the most
+// accurate for n points (the first of equals): what ModelVerdicts decides, without its early
+// stop.
+std::size_t model_best(const std::vector<const Pattern*>& candidates, std::size_t n,
+                       const PixelMotion& motion) {
   const MovingBar bar = ModelVerdicts::model_bar(motion);
   const auto trials = draw_bars(bar, 1024);
-  return moving_bar_mse(first, bar, trials, n) <= moving_bar_mse(second, bar, trials, n);
+  std::size_t best = 0;
+  double lowest = moving_bar_mse(*candidates[0], trials, n);
+  for (std::size_t c = 1; c < candidates.size(); ++c) {
+    const double mse = moving_bar_mse(*candidates[c], trials, n);
+    if (mse < lowest) best = c, lowest = mse;
+  }
+  return best;
 }
 
 // A motion along x, its content being bars of this width repeating this far apart.
@@ -187,7 +230,7 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
   const auto padded = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Padded});
   using Shape = MotionShapedPattern::Shape;
   auto model_says = [&](const PixelMotion& motion) {
-    return model_prefers(*joint, *padded, 16, motion) ? Shape::Joint : Shape::Padded;
+    return model_best({joint.get(), padded.get()}, 16, motion) == 0 ? Shape::Joint : Shape::Padded;
   };
   const PixelMotion pickets = along_x(2, 0.87, 2.17);
   PixelMotion one_bar = pickets;
@@ -209,15 +252,22 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
   }
 }
 
-// auto is Sobol' wherever nothing moves; a moving pixel takes Hammersley's points where the
-// model finds them the more accurate for what moves there: thin pickets moving a tenth of a
-// domain along x, where Hammersley's i/n lattice runs, but not a wide bar moving fast across
-// the diagonal.
+// auto is Sobol' wherever nothing moves; a moving pixel takes Sobol's or Hammersley's points,
+// joint or padded, as the model finds for what moves there: Hammersley's for thin pickets
+// moving a tenth of a domain along x, where its i/n lattice runs, but not for a wide bar
+// moving fast across the diagonal.
 TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
   const auto pattern = make_pattern({.name = "auto", .space_time = SpaceTime::Motion});
   const auto& automatic = dynamic_cast<const AutoPattern&>(*pattern);
-  const auto sobol = make_pattern({.name = "sobol", .space_time = SpaceTime::Motion});
-  const auto hammersley = make_pattern({.name = "hammersley", .space_time = SpaceTime::Motion});
+  const auto sobol = make_pattern({.name = "sobol", .space_time = SpaceTime::Cube});
+  std::vector<std::unique_ptr<Pattern>> candidates;
+  for (const char* name : {"sobol", "hammersley"}) {
+    for (const SpaceTime mode : {SpaceTime::Cube, SpaceTime::Padded}) {
+      candidates.push_back(make_pattern({.name = name, .space_time = mode}));
+    }
+  }
+  std::vector<const Pattern*> listed;
+  for (const auto& c : candidates) listed.push_back(c.get());
   std::vector<SamplePoint> a(64), b(64);
   for (std::uint64_t key : {1u, 2u}) {
     ASSERT_EQ(pattern->generate(key, a), 64u);
@@ -226,19 +276,17 @@ TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
     ASSERT_EQ(pattern->generate_moving(key, {}, a), 64u);
     EXPECT_EQ(a, b);
   }
-  auto model_prefers_hammersley = [&](const PixelMotion& motion) {
-    return !model_prefers(*sobol, *hammersley, 64, motion);
-  };
   const PixelMotion pickets = along_x(0.1, 0.044, 0.11);
   const PixelMotion diagonal_bar{.slowest = 16,
                                  .fastest = 16,
                                  .heading_x = 0.7071,
                                  .heading_y = 0.7071,
                                  .heading_known = true};
-  EXPECT_TRUE(model_prefers_hammersley(pickets));
-  EXPECT_EQ(automatic.chosen(64, pickets).name(), "hammersley");
-  EXPECT_FALSE(model_prefers_hammersley(diagonal_bar));
-  EXPECT_EQ(automatic.chosen(64, diagonal_bar).name(), "sobol");
+  for (const PixelMotion& motion : {pickets, diagonal_bar}) {
+    EXPECT_EQ(automatic.chosen(64, motion).name(), listed[model_best(listed, 64, motion)]->name());
+  }
+  EXPECT_TRUE(automatic.chosen(64, pickets).name().starts_with("hammersley"));
+  EXPECT_TRUE(automatic.chosen(64, diagonal_bar).name().starts_with("sobol"));
   EXPECT_EQ(automatic.chosen(64, {}).name(), "sobol");
 }
 

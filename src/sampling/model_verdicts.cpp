@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 namespace shutter {
 
@@ -23,12 +24,14 @@ constexpr int bands = static_cast<int>(std::size(heading_bands)) - 1;
 
 constexpr int none = -128;  // a still pixel's speed, one bar's period
 
-// A model cell: the pixel's speed, bar width and bar period, each rounded to a power of
-// 2^(1/8) (its exponent here), and its heading's band. Fine steps, because what the model
-// finds can turn on the ratio of speed to period (a bar moving a whole period in the shutter
-// leaves every point's time average the same).
+// A model cell: the pixel's bar width, bar period and speed, each an exponent of its step, and
+// its heading's band. Sizes and one bar's speed change the model's verdict slowly, so they
+// take half-octave steps. A repeated bar's speed is kept as the periods it passes in the
+// shutter, at eighth-octave steps, because the verdict can turn on that ratio (a bar moving a
+// whole period in the shutter leaves every point's time average the same). Each cell's trials
+// spread over its steps (MovingBar::size_spread, speed_spread).
 struct ModelCell {
-  int speed = none;   // from a quarter of a domain a shutter to 64
+  int speed = none;   // one bar: the speed's exponent; repeated bars: the periods passing's
   int width = 0;      // from 1/8 to 2 domain widths
   int period = none;  // above the width's
   int heading = 0;    // 0: any angle; else the band from heading_bands[heading - 1]
@@ -36,33 +39,39 @@ struct ModelCell {
   MovingBar bar() const;
 };
 
-constexpr int steps_per_octave = 8;
-constexpr int still_below = -2 * steps_per_octave, fastest = 6 * steps_per_octave;
-constexpr int narrowest = -3 * steps_per_octave, widest = steps_per_octave;
-constexpr int longest_period = 6 * steps_per_octave;  // beyond 1.5 times it, one bar
+struct Steps {
+  int per_octave;
+  int exponent_of(double v) const {
+    return static_cast<int>(std::lround(per_octave * std::log2(v)));
+  }
+  double value_of(int exponent) const {
+    return std::exp2(static_cast<double>(exponent) / per_octave);
+  }
+  double spread() const { return 1.0 / per_octave; }
+};
+constexpr Steps coarse{2}, fine{8};
 
-int exponent_of(double v) {
-  return static_cast<int>(std::lround(steps_per_octave * std::log2(v)));
-}
-double value_of(int exponent) {
-  return std::exp2(static_cast<double>(exponent) / steps_per_octave);
-}
+// In octaves: below a quarter of a domain a shutter, still; speeds from 64, widths from 1/8 to
+// 2 domains; periods beyond 1.5 times 64, one bar.
+constexpr int still_below = -2, fastest = 6, narrowest = -3, widest = 1, longest_period = 6;
 
 ModelCell model_cell(const PixelMotion& motion) {
   ModelCell cell;
-  if (motion.fastest > 0) {
-    const int speed = exponent_of(motion.fastest);
-    if (speed >= still_below) cell.speed = std::min(speed, fastest);
-  }
-  cell.width = std::clamp(exponent_of(motion.bar_width), narrowest, widest);
+  cell.width = std::clamp(coarse.exponent_of(motion.bar_width), coarse.per_octave * narrowest,
+                          coarse.per_octave * widest);
   // Bars repeat in the model only where a second one can meet the domain during the shutter
   // (its extent along any normal is at most √2): farther apart, the pixel sees one bar, and
   // the cell need not follow the spacing (a wheel's spokes far from its hub, whose spacing and
   // speed both grow with the radius, would otherwise make new cells as the wheel speeds up).
   const double reach = std::numbers::sqrt2 + motion.bar_width + motion.fastest;
   if (motion.bar_period > 0 && motion.bar_period < reach &&
-      motion.bar_period < 1.5 * value_of(longest_period)) {
-    cell.period = std::max(exponent_of(motion.bar_period), cell.width + 1);
+      motion.bar_period < 1.5 * std::exp2(longest_period)) {
+    cell.period = std::max(coarse.exponent_of(motion.bar_period), cell.width + 1);
+  }
+  if (motion.fastest > 0 && std::log2(motion.fastest) >= still_below) {
+    const double speed = std::min(motion.fastest, std::exp2(fastest));
+    cell.speed = cell.period == none ? coarse.exponent_of(speed)
+                                     : fine.exponent_of(speed / motion.bar_period);
   }
   if (motion.heading_known) {
     const double angle = std::atan2(motion.heading_y, motion.heading_x);
@@ -80,9 +89,14 @@ std::uint64_t ModelCell::key(std::size_t points) const {
 }
 
 MovingBar ModelCell::bar() const {
-  MovingBar bar{.speed = speed == none ? 0.0 : value_of(speed),
-                .width = value_of(width),
-                .period = period == none ? 0.0 : value_of(period)};
+  const bool repeated = period != none;
+  MovingBar bar{.width = coarse.value_of(width),
+                .period = repeated ? coarse.value_of(period) : 0.0,
+                .size_spread = coarse.spread(),
+                .speed_spread = repeated ? fine.spread() : coarse.spread()};
+  if (speed != none) {
+    bar.speed = repeated ? bar.period * fine.value_of(speed) : coarse.value_of(speed);
+  }
   if (heading > 0) {
     bar.angle_min = heading_bands[heading - 1];
     bar.angle_max = heading_bands[heading];
@@ -103,41 +117,63 @@ int model_trials(std::size_t n) {
 
 }  // namespace
 
+ModelVerdicts::ModelVerdicts(std::vector<const Pattern*> candidates)
+    : candidates_(std::move(candidates)) {}
+
 MovingBar ModelVerdicts::model_bar(const PixelMotion& motion) {
   return model_cell(motion).bar();
 }
 
-bool ModelVerdicts::first_wins(const Pattern& first, const Pattern& second, std::size_t n,
-                               const PixelMotion& motion) const {
+std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const {
   const ModelCell cell = model_cell(motion);
   const std::size_t points = model_points(n);
   const std::uint64_t key = cell.key(points);
   if (const auto it = verdicts_.find(key); it != verdicts_.end()) return it->second;
-  // Two threads asking at once both measure, on the same fixed trials, and find the same. The
-  // trials come in rounds, ending once the two estimates' paired difference in squared error is
-  // three standard errors from 0: a clear cell costs two rounds, a close one all its trials (where
-  // either choice is about as good).
-  const MovingBar bar = cell.bar();
+  // Two threads asking at once both measure, on the same fixed trials, and find the same.
+  const std::size_t winner = measure(points, cell.bar());
+  verdicts_.emplace(key, winner);
+  return winner;
+}
+
+std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) const {
+  // The trials come in rounds, ending once the leader's paired difference in squared error
+  // from every other candidate is three standard errors from 0: a clear cell costs two rounds,
+  // a close one all its trials (where the close candidates are about as good).
   constexpr int round = 128;
-  const int trials = model_trials(n);
-  double sum = 0, squares = 0;
+  const int trials = model_trials(points);
+  std::vector<std::vector<double>> errors(candidates_.size());
+  std::size_t leader = 0;
   for (int judged = 0; judged < trials;) {
     const int count = std::min(round, trials - judged);
     const auto bars = draw_bars(bar, count, judged);
-    const auto a = moving_bar_squared_errors(first, bar, bars, points, judged);
-    const auto b = moving_bar_squared_errors(second, bar, bars, points, judged);
-    for (int k = 0; k < count; ++k) {
-      const double d = a[k] - b[k];
-      sum += d;
-      squares += d * d;
+    for (std::size_t c = 0; c < candidates_.size(); ++c) {
+      const auto e = moving_bar_squared_errors(*candidates_[c], bars, points, judged);
+      errors[c].insert(errors[c].end(), e.begin(), e.end());
     }
     judged += count;
-    const double mean = sum / judged, variance = squares / judged - mean * mean;
-    if (judged >= 2 * round && mean * mean * judged > 9 * variance) break;
+    const auto total = [&](std::size_t c) {
+      return std::accumulate(errors[c].begin(), errors[c].end(), 0.0);
+    };
+    leader = 0;
+    for (std::size_t c = 1; c < candidates_.size(); ++c) {
+      if (total(c) < total(leader)) leader = c;
+    }
+    if (judged < 2 * round) continue;
+    bool clear = true;
+    for (std::size_t c = 0; c < candidates_.size() && clear; ++c) {
+      if (c == leader) continue;
+      double sum = 0, squares = 0;
+      for (int k = 0; k < judged; ++k) {
+        const double d = errors[leader][k] - errors[c][k];
+        sum += d;
+        squares += d * d;
+      }
+      const double mean = sum / judged, variance = squares / judged - mean * mean;
+      clear = mean * mean * judged > 9 * variance;
+    }
+    if (clear) break;
   }
-  const bool wins = sum <= 0;
-  verdicts_.emplace(key, wins);
-  return wins;
+  return leader;
 }
 
 }  // namespace shutter

@@ -8,7 +8,8 @@ MotionShapedPattern::MotionShapedPattern(std::unique_ptr<Pattern> joint,
                                          std::unique_ptr<Pattern> padded)
     : joint_(std::move(joint)),
       padded_(std::move(padded)),
-      shapes_(joint_->traits().shapes_to_motion) {}
+      shapes_(joint_->traits().shapes_to_motion),
+      joint_or_padded_({joint_.get(), padded_.get()}) {}
 
 PatternTraits MotionShapedPattern::traits() const {
   // generate() gives the joint points, so their prefixes are the joint pattern's; a moving
@@ -24,7 +25,7 @@ PatternTraits MotionShapedPattern::traits() const {
 MotionShapedPattern::Shape MotionShapedPattern::shape_for(std::size_t n,
                                                           const PixelMotion& motion) const {
   if (shapes_) return motion.mixed() ? Shape::Padded : Shape::Shaped;
-  return joint_or_padded_.first_wins(*joint_, *padded_, n, motion) ? Shape::Joint : Shape::Padded;
+  return joint_or_padded_.best(n, motion) == 0 ? Shape::Joint : Shape::Padded;
 }
 
 std::size_t MotionShapedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,

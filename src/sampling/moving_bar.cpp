@@ -73,31 +73,41 @@ double draw_angle(const MovingBar& bar, double draw) {
   return quadrant * 0.5 * std::numbers::pi + (odd ? 0.5 * std::numbers::pi - theta : theta);
 }
 
-}  // namespace
+// The trial's own bar: the bar itself, or one drawn within its spreads.
+MovingBar own_bar(const MovingBar& bar, SplitMix64& rng) {
+  MovingBar own{.speed = bar.speed, .width = bar.width, .period = bar.period};
+  if (bar.size_spread == 0 && bar.speed_spread == 0) return own;
+  auto within = [&](double v, double spread) {
+    return v * std::exp2(spread * (rng.next_double() - 0.5));
+  };
+  own.width = within(bar.width, bar.size_spread);
+  if (bar.period > 0) {
+    own.period = own.width * within(bar.period / bar.width, bar.size_spread);
+    own.speed = own.period * within(bar.speed / bar.period, bar.speed_spread);
+  } else {
+    own.speed = within(bar.speed, bar.speed_spread);
+  }
+  return own;
+}
 
-BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
-  SplitMix64 rng(key, 0xba7);
-  const double angle = draw_angle(bar, rng.next_double());
-  const double c = std::cos(angle), s = std::sin(angle);
+// The exact value of the trial's bar, given its normal, over the unit cube.
+double exact_value(const MovingBar& bar, double c, double s, double start) {
   const double low = std::min(0.0, c) + std::min(0.0, s),
                high = std::max(0.0, c) + std::max(0.0, s);
-  // Starts from which the bar meets the domain at some time in the shutter; a repeated bar's
-  // start matters only up to its period.
-  const double first = low - bar.width - bar.speed, last = high;
-  const double start =
-      bar.period > 0 ? bar.period * rng.next_double() : first + (last - first) * rng.next_double();
-  BarTrial trial{c, s, start, 0};
   const SliceDensity density{low, std::min(std::abs(c), std::abs(s)),
                              std::max(std::abs(c), std::abs(s))};
   // Both factors are piecewise linear in u, so between their kinks the product is quadratic
   // and two-point Gauss–Legendre integrates it exactly; its nodes lie inside each piece, so a
-  // still bar's jumps at the kinks do not matter.
+  // still bar's jumps at the kinks do not matter. The kinks' scratch is the thread's: this
+  // calls nothing that comes back here.
+  thread_local std::vector<double> kinks;
+  kinks.assign({low, high, low + density.a, low + density.b});
   const double w = bar.width, v = bar.speed;
-  std::vector<double> kinks{low, high, low + density.a, low + density.b};
   for (const double offset : {0.0, w, v, w + v}) add_kinks(bar, start + offset, low, high, kinks);
   for (double& k : kinks) k = std::clamp(k, low, high);
   std::sort(kinks.begin(), kinks.end());
   const double node = 0.5 / std::numbers::sqrt3;
+  double exact = 0;
   for (std::size_t i = 0; i + 1 < kinks.size(); ++i) {
     const double from = kinks[i], to = kinks[i + 1];
     if (to <= from) continue;
@@ -105,13 +115,31 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
     for (const double u : {mid - node * length, mid + node * length}) {
       const double covered =
           bar.period > 0 ? time_covered_repeated(bar, start, u) : time_covered(bar, start, u);
-      trial.exact += 0.5 * length * covered * density(u);
+      exact += 0.5 * length * covered * density(u);
     }
   }
-  return trial;
+  return exact;
 }
 
-PixelMotion bar_motion(const MovingBar& bar, const BarTrial& trial) {
+}  // namespace
+
+BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
+  SplitMix64 rng(key, 0xba7);
+  const double angle = draw_angle(bar, rng.next_double());
+  const double c = std::cos(angle), s = std::sin(angle);
+  const MovingBar own = own_bar(bar, rng);
+  // Starts from which the bar meets the domain at some time in the shutter; a repeated bar's
+  // start matters only up to its period.
+  const double low = std::min(0.0, c) + std::min(0.0, s),
+               high = std::max(0.0, c) + std::max(0.0, s);
+  const double first = low - own.width - own.speed, last = high;
+  const double start =
+      own.period > 0 ? own.period * rng.next_double() : first + (last - first) * rng.next_double();
+  return {own, c, s, start, exact_value(own, c, s, start)};
+}
+
+PixelMotion bar_motion(const BarTrial& trial) {
+  const MovingBar& bar = trial.bar;
   if (bar.speed == 0) return {};
   return {.slowest = bar.speed,
           .fastest = bar.speed,
@@ -122,7 +150,8 @@ PixelMotion bar_motion(const MovingBar& bar, const BarTrial& trial) {
           .bar_period = bar.period};
 }
 
-double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint& p) {
+double bar_value(const BarTrial& trial, const SamplePoint& p) {
+  const MovingBar& bar = trial.bar;
   const double u = p.x * trial.cos_angle + p.y * trial.sin_angle - bar.speed * p.t;
   if (bar.period > 0) {
     const double into = u - trial.start;
@@ -139,7 +168,7 @@ std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
   return drawn;
 }
 
-std::vector<double> moving_bar_squared_errors(const Pattern& pattern, const MovingBar& bar,
+std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
                                               std::span<const BarTrial> trials, std::size_t n,
                                               std::size_t first) {
   // A scratch of this call's own, not a thread's: asking a pattern for a moving pixel's points
@@ -149,27 +178,26 @@ std::vector<double> moving_bar_squared_errors(const Pattern& pattern, const Movi
   std::vector<SamplePoint> points(n);
   std::vector<double> squared;
   for (std::size_t k = 0; k < trials.size(); ++k) {
-    const PixelMotion motion = bar_motion(bar, trials[k]);
+    const PixelMotion motion = bar_motion(trials[k]);
     const std::uint64_t key = pixel_key(2024, 1, static_cast<int>(first + k), static_cast<int>(n));
     std::size_t placed = 0;
     pattern.generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
     double estimate = 0;
-    for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bar, trials[k], points[i]);
+    for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(trials[k], points[i]);
     const double error = estimate / static_cast<double>(placed ? placed : 1) - trials[k].exact;
     squared.push_back(error * error);
   }
   return squared;
 }
 
-double moving_bar_mse(const Pattern& pattern, const MovingBar& bar,
-                      std::span<const BarTrial> trials, std::size_t n) {
+double moving_bar_mse(const Pattern& pattern, std::span<const BarTrial> trials, std::size_t n) {
   double sum = 0;
-  for (const double e : moving_bar_squared_errors(pattern, bar, trials, n)) sum += e;
+  for (const double e : moving_bar_squared_errors(pattern, trials, n)) sum += e;
   return sum / static_cast<double>(trials.size());
 }
 
 double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t n, int trials) {
-  return moving_bar_mse(pattern, bar, draw_bars(bar, trials), n);
+  return moving_bar_mse(pattern, draw_bars(bar, trials), n);
 }
 
 }  // namespace shutter

@@ -17,25 +17,31 @@ namespace shutter {
 // `period` widths along its motion where that is not 0 (a fence's pickets). Each trial draws
 // where the bar starts and the angle of its motion, within [angle_min, angle_max] of the x axis
 // turned into any quadrant, so that an estimate's error is averaged over what a pixel can see;
-// its exact value is a 1D integral.
+// its exact value is a 1D integral. Where the spreads are not 0, each trial also draws its own
+// bar about this one, log-uniformly within half a spread (in octaves) either side: its width,
+// its ratio of period to width (both by size_spread), and its speed, or for repeated bars its
+// ratio of speed to period (by speed_spread). The model then judges a range of motions, not
+// one.
 struct MovingBar {
   double speed = 0;
   double width = 2;
   double period = 0;
   double angle_min = 0, angle_max = std::numbers::pi / 2;  // by default any angle
+  double size_spread = 0, speed_spread = 0;
 };
 
 // One trial's bar, drawn from `key`, and its exact value over the unit cube.
 struct BarTrial {
+  MovingBar bar;                // its own speed, width and period, without a spread
   double cos_angle, sin_angle;  // the edges' normal
   double start;                 // where along the normal the bar's near edge starts
   double exact;
 };
 BarTrial draw_bar(const MovingBar& bar, std::uint64_t key);
 // How the bar moves, as the renderer would tell a pattern (Pattern::generate_moving_pixels).
-PixelMotion bar_motion(const MovingBar& bar, const BarTrial& trial);
-// 1 where the sample sees the bar, else 0.
-double bar_value(const MovingBar& bar, const BarTrial& trial, const SamplePoint& p);
+PixelMotion bar_motion(const BarTrial& trial);
+// 1 where the sample sees the trial's bar, else 0.
+double bar_value(const BarTrial& trial, const SamplePoint& p);
 
 // The MSE of the n-point estimate over `trials` pixels, each the pattern's points for a pixel
 // moving with the bar (Pattern::generate_moving_pixels). Deterministic: the trials' keys are
@@ -44,10 +50,9 @@ double moving_bar_mse(const Pattern& pattern, const MovingBar& bar, std::size_t 
 // Trials `first` to first + count - 1 of the fixed sequence that every judgement uses, drawn
 // once to judge several patterns on the same bars.
 std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first = 0);
-double moving_bar_mse(const Pattern& pattern, const MovingBar& bar,
-                      std::span<const BarTrial> trials, std::size_t n);
+double moving_bar_mse(const Pattern& pattern, std::span<const BarTrial> trials, std::size_t n);
 // Each trial's squared error, trials[i] being the pixel numbered first + i.
-std::vector<double> moving_bar_squared_errors(const Pattern& pattern, const MovingBar& bar,
+std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
                                               std::span<const BarTrial> trials, std::size_t n,
                                               std::size_t first = 0);
 

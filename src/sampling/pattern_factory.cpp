@@ -65,12 +65,19 @@ std::unique_ptr<Pattern> plain(const PatternSpec&, int dims) {
   return std::make_unique<P>(dims);
 }
 
-// auto: Sobol' in every mode but motion, where a moving pixel may take Hammersley's points.
+// auto: Sobol' in every mode but motion, where a moving pixel may take Hammersley's points,
+// and either's joint or padded ones.
 std::unique_ptr<Pattern> make_auto_motion_shaped(const PatternSpec& spec) {
-  PatternSpec usual = spec, lattice = spec;
-  usual.name = "sobol";
-  lattice.name = "hammersley";
-  return std::make_unique<AutoPattern>(make_pattern(usual), make_pattern(lattice));
+  std::vector<std::unique_ptr<Pattern>> candidates;
+  for (const char* name : {"sobol", "hammersley"}) {
+    for (const SpaceTime mode : {SpaceTime::Cube, SpaceTime::Padded}) {
+      PatternSpec candidate = spec;
+      candidate.name = name;
+      candidate.space_time = mode;
+      candidates.push_back(make_pattern(candidate));
+    }
+  }
+  return std::make_unique<AutoPattern>(std::move(candidates));
 }
 
 }  // namespace
