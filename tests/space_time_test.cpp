@@ -304,6 +304,9 @@ TEST(SpaceTime, PixelMotionKnowsTheFencesPickets) {
     if (m.still()) continue;
     ++on_fence;
     EXPECT_TRUE(m.heading_known);
+    // The pickets' sides stand near upright on the film, and only motion across them counts:
+    // the heading stays near x however far the fence's own motion tilts in perspective.
+    EXPECT_LT(m.heading_y, std::sin(std::numbers::pi / 32)) << px;
     EXPECT_NEAR(m.bar_width / m.bar_period, fence.picket_width / fence.spacing, 1e-9);
     // One frame slides the fence by 0.92 of its spacing (the scene's own comment).
     EXPECT_NEAR(m.fastest / m.bar_period, 0.92, 0.1) << px;

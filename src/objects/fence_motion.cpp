@@ -27,7 +27,8 @@ std::optional<FilmMotion> Fence::film_motion(const Camera& film, Point2 at, doub
       std::min(along_open, along_close) > length + r) {
     return std::nullopt;
   }
-  FilmMotion motion = film_motion_of(*moving);
+  // The pickets' sides run up the fence, which the film shows along `scale` here.
+  FilmMotion motion = scale ? film_motion_across(*moving, *scale) : film_motion_of(*moving);
   if (const auto along = film.film_shift(*p, open, *p + direction * spacing, open)) {
     motion.bar_period = std::hypot(along->x, along->y);
     motion.bar_width = motion.bar_period * picket_width / spacing;

@@ -30,6 +30,17 @@ inline FilmMotion film_motion_of(Point2 shift, bool edges_across = true) {
   return {distance, distance, shift, edges_across};
 }
 
+// The motion of parts that shift by `shift` on the film and whose edges all run along
+// `edges` there (a picket's sides): only the shift across them changes what a sample sees, so
+// that is the motion, with its edges across it.
+inline FilmMotion film_motion_across(Point2 shift, Point2 edges) {
+  const double length = std::hypot(edges.x, edges.y);
+  if (length == 0) return film_motion_of(shift);
+  const Point2 normal{-edges.y / length, edges.x / length};
+  const double across = shift.x * normal.x + shift.y * normal.y;
+  return film_motion_of({across * normal.x, across * normal.y});
+}
+
 class Camera;
 struct CameraDesc;
 class GeometryBuilder;
