@@ -192,13 +192,13 @@ TEST(SpaceTime, SpreadBarsDrawEachTrialsOwnBarWithinThem) {
   EXPECT_NEAR(trial.exact, sum / (side * side * slabs), 2e-3);
 }
 
-// The candidate the model, on all 1024 trials of the cell `motion` falls in, finds the most
-// accurate for n points (the first of equals): what ModelVerdicts decides, without its early
-// stop.
+// The candidate the model, on all the trials of the cell `motion` falls in, finds the most
+// accurate for n points (the first of equals): what ModelVerdicts decides, without its race
+// (which can end sooner, once all but one are clearly behind).
 std::size_t model_best(const std::vector<const Pattern*>& candidates, std::size_t n,
                        const PixelMotion& motion) {
   const MovingBar bar = ModelVerdicts::model_bar(motion);
-  const auto trials = draw_bars(bar, 1024);
+  const auto trials = draw_bars(bar, ModelVerdicts::model_trials(n));
   std::size_t best = 0;
   double lowest = moving_bar_mse(*candidates[0], trials, n);
   for (std::size_t c = 1; c < candidates.size(); ++c) {
@@ -252,22 +252,18 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
   }
 }
 
-// auto is Sobol' wherever nothing moves; a moving pixel takes Sobol's or Hammersley's points,
-// joint or padded, as the model finds for what moves there: Hammersley's for thin pickets
-// moving a tenth of a domain along x, where its i/n lattice runs, but not for a wide bar
-// moving fast across the diagonal.
+// auto is Sobol' wherever nothing moves; a moving pixel takes Sobol's, Hammersley's or
+// Halton's points, joint or padded, as the model finds for what moves there: Hammersley's for
+// thin pickets moving a tenth of a domain along x, where its i/n lattice runs, but not for a
+// wide bar moving fast across the diagonal.
 TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
   const auto pattern = make_pattern({.name = "auto", .space_time = SpaceTime::Motion});
   const auto& automatic = dynamic_cast<const AutoPattern&>(*pattern);
   const auto sobol = make_pattern({.name = "sobol", .space_time = SpaceTime::Cube});
-  std::vector<std::unique_ptr<Pattern>> candidates;
-  for (const char* name : {"sobol", "hammersley"}) {
-    for (const SpaceTime mode : {SpaceTime::Cube, SpaceTime::Padded}) {
-      candidates.push_back(make_pattern({.name = name, .space_time = mode}));
-    }
-  }
   std::vector<const Pattern*> listed;
-  for (const auto& c : candidates) listed.push_back(c.get());
+  for (const auto& c : automatic.candidates()) listed.push_back(c.get());
+  ASSERT_EQ(listed.size(), 6u);
+  EXPECT_EQ(listed[0]->name(), "sobol");
   std::vector<SamplePoint> a(64), b(64);
   for (std::uint64_t key : {1u, 2u}) {
     ASSERT_EQ(pattern->generate(key, a), 64u);

@@ -9,13 +9,13 @@
 namespace shutter {
 
 // The commands' default pattern (--pattern auto under --space-time motion): Sobol' points, but
-// a moving pixel takes Sobol's or Hammersley's, joint or padded, whichever the moving-bar model
-// finds the most accurate for what moves there (sampling/model_verdicts.h), judged together on
-// the same trials. Hammersley's i/n coordinate is a lattice, which integrates content moving
-// along an axis (a fence's pickets) better than Sobol's scrambled points; across an axis, or
-// on the slow wheel, Sobol' is the better (docs/sampling.md, The default: auto).
-// A still pixel, an instantaneous shutter and the refiners' progressive sets get Sobol's
-// joint points.
+// a moving pixel takes Sobol's, Hammersley's or Halton's, joint or padded, whichever the
+// moving-bar model finds the most accurate for what moves there (sampling/model_verdicts.h),
+// judged together on the same trials. Hammersley's i/n coordinate is a lattice, which
+// integrates content moving along an axis (a fence's pickets) better than Sobol's scrambled
+// points; across an axis, or on the slow wheel, Sobol' is the better; Halton's few points
+// can be, on the fast wheel (docs/sampling.md, The default: auto). A still pixel, an
+// instantaneous shutter and the refiners' progressive sets get Sobol's joint points.
 class AutoPattern final : public Pattern {
  public:
   // The candidates, the usual one first: Sobol's joint points, where nothing moves.
@@ -41,6 +41,7 @@ class AutoPattern final : public Pattern {
 
   // The candidate a pixel of n points moving so takes its points from.
   const Pattern& chosen(std::size_t n, const PixelMotion& motion) const;
+  const std::vector<std::unique_ptr<Pattern>>& candidates() const { return candidates_; }
 
  private:
   const Pattern& usual() const { return *candidates_.front(); }

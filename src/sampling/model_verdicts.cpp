@@ -104,15 +104,23 @@ MovingBar ModelCell::bar() const {
   return bar;
 }
 
-// The model's points and trials for n: enough trials for a decision at small n, fewer at large
-// n so that the points judged stay at most about 2^18 a cell, and n itself at most 4096 (beyond,
-// the decision at 4096).
+// The model's points for n: n itself, at most 4096 (beyond, the decision at 4096).
 std::size_t model_points(std::size_t n) {
   return std::min<std::size_t>(n, 4096);
 }
-int model_trials(std::size_t n) {
-  return static_cast<int>(
-      std::clamp<std::size_t>((std::size_t{1} << 18) / model_points(n), 128, 1024));
+
+// Whether candidate `behind` trails `leader` by three standard errors of their paired
+// difference in squared error, over the trials both were judged on.
+bool clearly_behind(const std::vector<double>& leader, const std::vector<double>& behind) {
+  double sum = 0, squares = 0;
+  for (std::size_t k = 0; k < leader.size(); ++k) {
+    const double d = behind[k] - leader[k];
+    sum += d;
+    squares += d * d;
+  }
+  const auto judged = static_cast<double>(leader.size());
+  const double mean = sum / judged, variance = squares / judged - mean * mean;
+  return mean > 0 && mean * mean * judged > 9 * variance;
 }
 
 }  // namespace
@@ -122,6 +130,14 @@ ModelVerdicts::ModelVerdicts(std::vector<const Pattern*> candidates)
 
 MovingBar ModelVerdicts::model_bar(const PixelMotion& motion) {
   return model_cell(motion).bar();
+}
+
+// Enough trials for a decision at small n, fewer at large n so that the points judged stay at
+// most about 2^18 a candidate and cell; a close cell, whose candidates are about as good,
+// needs no more.
+int ModelVerdicts::model_trials(std::size_t n) {
+  return static_cast<int>(
+      std::clamp<std::size_t>((std::size_t{1} << 18) / model_points(n), 128, 512));
 }
 
 std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const {
@@ -136,17 +152,20 @@ std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const 
 }
 
 std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) const {
-  // The trials come in rounds, ending once the leader's paired difference in squared error
-  // from every other candidate is three standard errors from 0: a clear cell costs two rounds,
-  // a close one all its trials (where the close candidates are about as good).
+  // A race: the trials come in rounds, and from the second round on a candidate three standard
+  // errors behind the leader is out. It ends when one is left or at the last trial, with the
+  // leader of those left: a clear cell costs two rounds, and each round after judges only the
+  // candidates still close.
   constexpr int round = 128;
   const int trials = model_trials(points);
   std::vector<std::vector<double>> errors(candidates_.size());
+  std::vector<std::size_t> racing(candidates_.size());
+  std::iota(racing.begin(), racing.end(), std::size_t{0});
   std::size_t leader = 0;
-  for (int judged = 0; judged < trials;) {
+  for (int judged = 0; judged < trials && racing.size() > 1;) {
     const int count = std::min(round, trials - judged);
     const auto bars = draw_bars(bar, count, judged);
-    for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    for (const std::size_t c : racing) {
       const auto e = moving_bar_squared_errors(*candidates_[c], bars, points, judged);
       errors[c].insert(errors[c].end(), e.begin(), e.end());
     }
@@ -154,24 +173,9 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) con
     const auto total = [&](std::size_t c) {
       return std::accumulate(errors[c].begin(), errors[c].end(), 0.0);
     };
-    leader = 0;
-    for (std::size_t c = 1; c < candidates_.size(); ++c) {
-      if (total(c) < total(leader)) leader = c;
-    }
+    leader = *std::ranges::min_element(racing, {}, total);
     if (judged < 2 * round) continue;
-    bool clear = true;
-    for (std::size_t c = 0; c < candidates_.size() && clear; ++c) {
-      if (c == leader) continue;
-      double sum = 0, squares = 0;
-      for (int k = 0; k < judged; ++k) {
-        const double d = errors[leader][k] - errors[c][k];
-        sum += d;
-        squares += d * d;
-      }
-      const double mean = sum / judged, variance = squares / judged - mean * mean;
-      clear = mean * mean * judged > 9 * variance;
-    }
-    if (clear) break;
+    std::erase_if(racing, [&](std::size_t c) { return clearly_behind(errors[leader], errors[c]); });
   }
   return leader;
 }

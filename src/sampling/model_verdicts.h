@@ -25,8 +25,10 @@ class ModelVerdicts {
 
   // The index of the candidate the model finds the most accurate.
   std::size_t best(std::size_t n, const PixelMotion& motion) const;
-  // The bar of the model cell `motion` falls in: what the verdict is measured on.
+  // The bar of the model cell `motion` falls in, and the trials of it a verdict for n points
+  // judges at most: what the verdict is measured on.
   static MovingBar model_bar(const PixelMotion& motion);
+  static int model_trials(std::size_t n);
 
  private:
   std::size_t measure(std::size_t n, const MovingBar& bar) const;

@@ -65,11 +65,11 @@ std::unique_ptr<Pattern> plain(const PatternSpec&, int dims) {
   return std::make_unique<P>(dims);
 }
 
-// auto: Sobol' in every mode but motion, where a moving pixel may take Hammersley's points,
-// and either's joint or padded ones.
+// auto: Sobol' in every mode but motion, where a moving pixel may take Hammersley's or
+// Halton's points, and any of the three's joint or padded ones.
 std::unique_ptr<Pattern> make_auto_motion_shaped(const PatternSpec& spec) {
   std::vector<std::unique_ptr<Pattern>> candidates;
-  for (const char* name : {"sobol", "hammersley"}) {
+  for (const char* name : {"sobol", "hammersley", "halton"}) {
     for (const SpaceTime mode : {SpaceTime::Cube, SpaceTime::Padded}) {
       PatternSpec candidate = spec;
       candidate.name = name;
@@ -106,8 +106,9 @@ const NamedTable<PatternEntry>& patterns() {
         constructed<make_larcher_pillichshammer>},
        {"sobol", "Sobol' points, Owen-scrambled, progressive", constructed<make_sobol>},
        {"auto",
-        "sobol, but under --space-time motion a moving pixel takes hammersley's points where "
-        "the moving-bar model finds them the more accurate for what moves there",
+        "sobol, but under --space-time motion a moving pixel takes sobol's, hammersley's or "
+        "halton's points, joint or padded, whichever the moving-bar model finds the most "
+        "accurate for what moves there",
         constructed<make_sobol>, make_auto_motion_shaped}});
   return table;
 }
