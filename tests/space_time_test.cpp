@@ -208,6 +208,20 @@ std::size_t model_best(const std::vector<const Pattern*>& candidates, std::size_
   return best;
 }
 
+// A model cell keeps what decides a verdict within half its step: a bar much wider than the
+// domain (a near spoke at 640x360) still matters by how long it covers a point, its width over
+// its speed, so its width is not cut down to the domain's.
+TEST(SpaceTime, ModelCellsKeepWhatMovesWithinHalfAStep) {
+  for (const double width : {0.2, 3.0, 10.0, 40.0}) {
+    for (const double speed : {0.5, 7.0, 60.0}) {
+      const PixelMotion motion{.slowest = speed, .fastest = speed, .bar_width = width};
+      const MovingBar bar = ModelVerdicts::model_bar(motion);
+      EXPECT_NEAR(std::log2(bar.width / width), 0, 0.5 * bar.size_spread + 1e-9) << width;
+      EXPECT_NEAR(std::log2(bar.speed / speed), 0, 0.5 * bar.speed_spread + 1e-9) << speed;
+    }
+  }
+}
+
 // A motion along x, its content being bars of this width repeating this far apart.
 PixelMotion along_x(double speed, double bar_width, double bar_period) {
   return {.slowest = speed,

@@ -32,7 +32,7 @@ constexpr int none = -128;  // a still pixel's speed, one bar's period
 // spread over its steps (MovingBar::size_spread, speed_spread).
 struct ModelCell {
   int speed = none;   // one bar: the speed's exponent; repeated bars: the periods passing's
-  int width = 0;      // from 1/8 to 2 domain widths
+  int width = 0;      // from 1/8 to 64 domain widths
   int period = none;  // above the width's
   int heading = 0;    // 0: any angle; else the band from heading_bands[heading - 1]
   std::uint64_t key(std::size_t points) const;
@@ -51,9 +51,10 @@ struct Steps {
 };
 constexpr Steps coarse{2}, fine{8};
 
-// In octaves: below a quarter of a domain a shutter, still; speeds from 64, widths from 1/8 to
-// 2 domains; periods beyond 1.5 times 64, one bar.
-constexpr int still_below = -2, fastest = 6, narrowest = -3, widest = 1, longest_period = 6;
+// In octaves: below a quarter of a domain a shutter, still; speeds from 64; widths from 1/8 to
+// 64 domains (a bar wider than the domain still matters by how long it covers a point, its
+// width over its speed); periods beyond 1.5 times 64, one bar.
+constexpr int still_below = -2, fastest = 6, narrowest = -3, widest = 6, longest_period = 6;
 
 ModelCell model_cell(const PixelMotion& motion) {
   ModelCell cell;
