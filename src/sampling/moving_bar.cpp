@@ -13,10 +13,11 @@ namespace shutter {
 
 namespace {
 
-// The density of u = x·c + y·s for (x, y) uniform in the unit square: a trapezoid, the
-// convolution of two uniform densities of widths |c| and |s|, from `low`.
+// The density of u = x·c + y·s for (x, y) uniform in the unit square: a trapezoid over
+// [low, high], the convolution of two uniform densities of widths |c| and |s|.
 struct SliceDensity {
-  double low, a, b;  // a ≤ b, the two widths
+  double low, high;
+  double a, b;  // a ≤ b, the two widths
   double operator()(double u) const {
     const double t = u - low;
     if (t <= 0 || t >= a + b) return 0;
@@ -26,6 +27,13 @@ struct SliceDensity {
     return (a + b - t) / (a * b);
   }
 };
+
+SliceDensity slice_density(double c, double s) {
+  return {.low = std::min(0.0, c) + std::min(0.0, s),
+          .high = std::max(0.0, c) + std::max(0.0, s),
+          .a = std::min(std::abs(c), std::abs(s)),
+          .b = std::max(std::abs(c), std::abs(s))};
+}
 
 // For one point at u along the normal, the fraction of the shutter a bar starting at `start`
 // covers it.
@@ -90,12 +98,10 @@ MovingBar own_bar(const MovingBar& bar, SplitMix64& rng) {
   return own;
 }
 
-// The exact value of the trial's bar, given its normal, over the unit cube.
-double exact_value(const MovingBar& bar, double c, double s, double start) {
-  const double low = std::min(0.0, c) + std::min(0.0, s),
-               high = std::max(0.0, c) + std::max(0.0, s);
-  const SliceDensity density{low, std::min(std::abs(c), std::abs(s)),
-                             std::max(std::abs(c), std::abs(s))};
+// The exact value of the trial's bar over the unit cube, given the density of its normal's
+// coordinate.
+double exact_value(const MovingBar& bar, const SliceDensity& density, double start) {
+  const double low = density.low, high = density.high;
   // Both factors are piecewise linear in u, so between their kinks the product is quadratic
   // and two-point Gauss–Legendre integrates it exactly; its nodes lie inside each piece, so a
   // still bar's jumps at the kinks do not matter. The kinks' scratch is the thread's: this
@@ -128,14 +134,13 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
   const double angle = draw_angle(bar, rng.next_double());
   const double c = std::cos(angle), s = std::sin(angle);
   const MovingBar own = own_bar(bar, rng);
+  const SliceDensity density = slice_density(c, s);
   // Starts from which the bar meets the domain at some time in the shutter; a repeated bar's
   // start matters only up to its period.
-  const double low = std::min(0.0, c) + std::min(0.0, s),
-               high = std::max(0.0, c) + std::max(0.0, s);
-  const double first = low - own.width - own.speed, last = high;
+  const double first = density.low - own.width - own.speed, last = density.high;
   const double start =
       own.period > 0 ? own.period * rng.next_double() : first + (last - first) * rng.next_double();
-  return {own, c, s, start, exact_value(own, c, s, start)};
+  return {own, c, s, start, exact_value(own, density, start)};
 }
 
 PixelMotion bar_motion(const BarTrial& trial) {
