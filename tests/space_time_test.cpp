@@ -93,7 +93,7 @@ TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
         const PixelMotion motion = bar_motion(bars[k]);
         const std::uint64_t key = pixel_key(8, 3, k, 1);
         std::size_t placed = 0;
-        pattern->generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
+        pattern->generate_moving_pixels({&key, 1}, motion, points, {&placed, 1});
         double estimate = 0;
         for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bars[k], points[i]);
         const double error = estimate / static_cast<double>(placed) - bars[k].exact;

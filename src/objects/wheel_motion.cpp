@@ -12,13 +12,13 @@ std::optional<FilmMotion> Wheel::film_motion(const Camera& film, Point2 at, doub
                                              double open, double close, double duration) const {
   const auto p = film.on_plane(at, open, {center_x, center_y, 0}, {0, 0, 1});
   if (!p) return std::nullopt;
-  const double dx = p->x - center_x, dy = p->y - center_y, rho = std::hypot(dx, dy);
+  const double dx = p->x - center_x, dy = p->y - center_y, rho = length(Point2{dx, dy});
   // Pixels per world unit here, along the circle: the film length of a short step along it.
   constexpr double step = 1e-3;
   const Vec3 tangent = rho > 0 ? Vec3{-dy / rho, dx / rho, 0} : Vec3{1, 0, 0};
   const auto along = film.film_shift(*p, open, *p + tangent * step, open);
   if (!along || (along->x == 0 && along->y == 0)) return std::nullopt;
-  const double r = reach * step / std::hypot(along->x, along->y);
+  const double r = reach * step / length(*along);
   if (rho > radius + r) return std::nullopt;
   const auto camera = film.film_shift(*p, open, *p, close);
   if (!camera) return std::nullopt;
@@ -33,7 +33,7 @@ std::optional<FilmMotion> Wheel::film_motion(const Camera& film, Point2 at, doub
   if (!spun) return std::nullopt;
   FilmMotion moving = film_motion_of(*spun);
   // The spokes across their motion: each as wide as it is, one every 1/spokes of the circle.
-  const double pixels_per_unit = std::hypot(along->x, along->y) / step;
+  const double pixels_per_unit = length(*along) / step;
   moving.bar_width = spoke_width * pixels_per_unit;
   moving.bar_period = 2 * std::numbers::pi * rho / spokes * pixels_per_unit;
   if (!still_parts) return moving;

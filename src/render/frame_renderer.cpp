@@ -92,9 +92,8 @@ void FrameRenderer::render_packet(const TracedFrame& traced, const PixelMotionFi
   // Lanes off the image get points too (the pattern is asked for the whole packet at once),
   // but none are traced.
   if (motion) {
-    PixelMotion motions[packet_size];
-    std::fill(std::begin(motions), std::end(motions), motion->at(bx, by, packet_side));
-    pattern_.generate_moving_pixels(keys, motions, {lane_points, packet_size * spp}, placed);
+    pattern_.generate_moving_pixels(keys, motion->at(bx, by, packet_side),
+                                    {lane_points, packet_size * spp}, placed);
   } else {
     pattern_.generate_pixels(keys, {lane_points, packet_size * spp}, placed);
   }

@@ -30,9 +30,9 @@ PixelMotion PixelMotionField::at(int px, int py, int side) const {
   PixelMotion motion{.slowest = slowest / support, .fastest = fastest_part.fastest / support};
   if (fastest_part.edges_across) {
     const Point2 shift = fastest_part.shift;
-    const double length = std::hypot(shift.x, shift.y);
-    motion.heading_x = std::abs(shift.x) / length;
-    motion.heading_y = std::abs(shift.y) / length;
+    const double distance = length(shift);
+    motion.heading_x = std::abs(shift.x) / distance;
+    motion.heading_y = std::abs(shift.y) / distance;
     motion.heading_known = true;
   }
   // The bars where the object knows them and the film scale there is finite.

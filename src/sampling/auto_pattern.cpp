@@ -34,16 +34,4 @@ const Pattern& AutoPattern::chosen(std::size_t n, const PixelMotion& motion) con
   return *candidates_[verdicts_.best(n, motion)];
 }
 
-void AutoPattern::generate_moving_pixels(std::span<const std::uint64_t> keys,
-                                         std::span<const PixelMotion> motions,
-                                         std::span<SamplePoint> out,
-                                         std::span<std::size_t> placed) const {
-  if (keys.empty()) return;
-  const std::size_t n = out.size() / keys.size();
-  if (move_alike(motions)) return chosen(n, motions[0]).generate_pixels(keys, out, placed);
-  for (std::size_t p = 0; p < keys.size(); ++p) {
-    placed[p] = chosen(n, motions[p]).generate(keys[p], out.subspan(p * n, n));
-  }
-}
-
 }  // namespace shutter

@@ -35,9 +35,11 @@ class AutoPattern final : public Pattern {
                               std::span<SamplePoint> out) const override {
     return chosen(out.size(), motion).generate(key, out);
   }
-  void generate_moving_pixels(std::span<const std::uint64_t> keys,
-                              std::span<const PixelMotion> motions, std::span<SamplePoint> out,
-                              std::span<std::size_t> placed) const override;
+  void generate_moving_pixels(std::span<const std::uint64_t> keys, const PixelMotion& motion,
+                              std::span<SamplePoint> out,
+                              std::span<std::size_t> placed) const override {
+    if (!keys.empty()) chosen(out.size() / keys.size(), motion).generate_pixels(keys, out, placed);
+  }
 
   // The candidate a pixel of n points moving so takes its points from.
   const Pattern& chosen(std::size_t n, const PixelMotion& motion) const;

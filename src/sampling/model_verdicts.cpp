@@ -1,6 +1,8 @@
 #include "sampling/model_verdicts.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -21,6 +23,19 @@ constexpr double heading_bands[] = {0,
                                     15 * std::numbers::pi / 32,
                                     std::numbers::pi / 2};
 constexpr int bands = static_cast<int>(std::size(heading_bands)) - 1;
+
+// The band of a heading's |cos| hx and |sin| hy: an angle is at or past a band's start b
+// where hy >= tan(b) hx, which spares every packet an arc tangent.
+int heading_band(double hx, double hy) {
+  static const auto starts = [] {
+    std::array<double, bands> tangents{};
+    for (int b = 1; b < bands; ++b) tangents[b] = std::tan(heading_bands[b]);
+    return tangents;
+  }();
+  int band = 1;
+  while (band < bands && hy >= starts[band] * hx) ++band;
+  return band;
+}
 
 constexpr int none = -128;  // a still pixel's speed, one bar's period
 
@@ -74,11 +89,7 @@ ModelCell model_cell(const PixelMotion& motion) {
     cell.speed = cell.period == none ? coarse.exponent_of(speed)
                                      : fine.exponent_of(speed / motion.bar_period);
   }
-  if (motion.heading_known) {
-    const double angle = std::atan2(motion.heading_y, motion.heading_x);
-    cell.heading = 1;
-    while (cell.heading < bands && angle >= heading_bands[cell.heading]) ++cell.heading;
-  }
+  if (motion.heading_known) cell.heading = heading_band(motion.heading_x, motion.heading_y);
   return cell;
 }
 
@@ -127,7 +138,12 @@ bool clearly_behind(const std::vector<double>& leader, const std::vector<double>
 }  // namespace
 
 ModelVerdicts::ModelVerdicts(std::vector<const Pattern*> candidates)
-    : candidates_(std::move(candidates)) {}
+    : candidates_(std::move(candidates)), id_(next_id()) {}
+
+std::uint64_t ModelVerdicts::next_id() {
+  static std::atomic<std::uint64_t> count{0};
+  return ++count;
+}
 
 MovingBar ModelVerdicts::model_bar(const PixelMotion& motion) {
   return model_cell(motion).bar();
@@ -145,10 +161,22 @@ std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const 
   const ModelCell cell = model_cell(motion);
   const std::size_t points = model_points(n);
   const std::uint64_t key = cell.key(points);
-  if (const auto it = verdicts_.find(key); it != verdicts_.end()) return it->second;
-  // Two threads asking at once both measure, on the same fixed trials, and find the same.
-  const std::size_t winner = measure(points, cell.bar());
-  verdicts_.emplace(key, winner);
+  // Neighbouring packets mostly fall in one cell: the thread's last answer spares the map's
+  // hashing. By instance id, not address, which a later instance could reuse.
+  thread_local struct {
+    std::uint64_t owner = 0, key = 0;
+    std::size_t winner = 0;
+  } last;
+  if (last.owner == id_ && last.key == key) return last.winner;
+  std::size_t winner;
+  if (const auto it = verdicts_.find(key); it != verdicts_.end()) {
+    winner = it->second;
+  } else {
+    // Two threads asking at once both measure, on the same fixed trials, and find the same.
+    winner = measure(points, cell.bar());
+    verdicts_.emplace(key, winner);
+  }
+  last = {id_, key, winner};
   return winner;
 }
 

@@ -32,8 +32,10 @@ class ModelVerdicts {
 
  private:
   std::size_t measure(std::size_t n, const MovingBar& bar) const;
+  static std::uint64_t next_id();
 
   std::vector<const Pattern*> candidates_;
+  std::uint64_t id_;  // distinct for every instance of the process
   // Filled once per cell and read for every packet: a map whose reads write nothing shared (a
   // reader-writer lock's count would move between the cores at every packet).
   mutable tbb::concurrent_unordered_map<std::uint64_t, std::size_t> verdicts_;

@@ -42,23 +42,17 @@ std::size_t MotionShapedPattern::generate_moving(std::uint64_t key, const PixelM
 }
 
 void MotionShapedPattern::generate_moving_pixels(std::span<const std::uint64_t> keys,
-                                                 std::span<const PixelMotion> motions,
+                                                 const PixelMotion& motion,
                                                  std::span<SamplePoint> out,
                                                  std::span<std::size_t> placed) const {
   if (keys.empty()) return;
-  const std::size_t n = out.size() / keys.size();
-  if (move_alike(motions)) {
-    switch (shape_for(n, motions[0])) {
-      case Shape::Joint:
-        return joint_->generate_pixels(keys, out, placed);
-      case Shape::Shaped:
-        return joint_->generate_shaped_pixels(keys, motions[0], out, placed);
-      case Shape::Padded:
-        return padded_->generate_pixels(keys, out, placed);
-    }
-  }
-  for (std::size_t p = 0; p < keys.size(); ++p) {
-    placed[p] = generate_moving(keys[p], motions[p], out.subspan(p * n, n));
+  switch (shape_for(out.size() / keys.size(), motion)) {
+    case Shape::Joint:
+      return joint_->generate_pixels(keys, out, placed);
+    case Shape::Shaped:
+      return joint_->generate_shaped_pixels(keys, motion, out, placed);
+    case Shape::Padded:
+      return padded_->generate_pixels(keys, out, placed);
   }
 }
 

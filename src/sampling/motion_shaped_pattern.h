@@ -34,8 +34,8 @@ class MotionShapedPattern final : public Pattern {
   }
   std::size_t generate_moving(std::uint64_t key, const PixelMotion& motion,
                               std::span<SamplePoint> out) const override;
-  void generate_moving_pixels(std::span<const std::uint64_t> keys,
-                              std::span<const PixelMotion> motions, std::span<SamplePoint> out,
+  void generate_moving_pixels(std::span<const std::uint64_t> keys, const PixelMotion& motion,
+                              std::span<SamplePoint> out,
                               std::span<std::size_t> placed) const override;
 
   // Which of the ways a pixel of n points moving so gets its points.

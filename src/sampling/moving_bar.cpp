@@ -186,7 +186,7 @@ std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
     const PixelMotion motion = bar_motion(trials[k]);
     const std::uint64_t key = pixel_key(2024, 1, static_cast<int>(first + k), static_cast<int>(n));
     std::size_t placed = 0;
-    pattern.generate_moving_pixels({&key, 1}, {&motion, 1}, points, {&placed, 1});
+    pattern.generate_moving_pixels({&key, 1}, motion, points, {&placed, 1});
     double estimate = 0;
     for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(trials[k], points[i]);
     const double error = estimate / static_cast<double>(placed ? placed : 1) - trials[k].exact;

@@ -77,12 +77,12 @@ class Pattern {
     }
   }
 
-  // generate_pixels() for pixels whose content moves as `motions` says: what the renderer
-  // asks of a pattern made with --space-time motion (sampling/motion_shaped_pattern.h). Other
-  // patterns spread their points the one way they were made to.
+  // generate_pixels() for pixels whose content all moves as `motion` says (the renderer asks
+  // per packet, whose motion is the block's): what it asks of a pattern made with --space-time
+  // motion (sampling/motion_shaped_pattern.h). Other patterns spread their points the one way
+  // they were made to.
   virtual void generate_moving_pixels(std::span<const std::uint64_t> keys,
-                                      std::span<const PixelMotion> /*motions*/,
-                                      std::span<SamplePoint> out,
+                                      const PixelMotion& /*motion*/, std::span<SamplePoint> out,
                                       std::span<std::size_t> placed) const {
     generate_pixels(keys, out, placed);
   }

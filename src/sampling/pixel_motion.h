@@ -1,8 +1,5 @@
 #pragma once
 
-#include <algorithm>
-#include <span>
-
 namespace shutter {
 
 // How far a pixel's content moves during the shutter, in widths of the pixel's sample domain
@@ -26,11 +23,5 @@ struct PixelMotion {
   // Parts moving at speeds this far apart want different strata: no one shape fits both.
   bool mixed() const { return slowest < 0.5 * fastest; }  // false for a still pixel
 };
-
-// Whether pixels all move alike (a packet, as the renderer asks), so that one construction can
-// place all their points at once.
-inline bool move_alike(std::span<const PixelMotion> motions) {
-  return std::ranges::all_of(motions, [&](const PixelMotion& m) { return m == motions[0]; });
-}
 
 }  // namespace shutter

@@ -26,7 +26,7 @@ struct FilmMotion {
 
 // The motion of parts that all shift by `shift` on the film.
 inline FilmMotion film_motion_of(Point2 shift, bool edges_across = true) {
-  const double distance = std::hypot(shift.x, shift.y);
+  const double distance = length(shift);
   return {distance, distance, shift, edges_across};
 }
 
@@ -34,9 +34,9 @@ inline FilmMotion film_motion_of(Point2 shift, bool edges_across = true) {
 // `edges` there (a picket's sides): only the shift across them changes what a sample sees, so
 // that is the motion, with its edges across it.
 inline FilmMotion film_motion_across(Point2 shift, Point2 edges) {
-  const double length = std::hypot(edges.x, edges.y);
-  if (length == 0) return film_motion_of(shift);
-  const Point2 normal{-edges.y / length, edges.x / length};
+  const double edge_length = length(edges);
+  if (edge_length == 0) return film_motion_of(shift);
+  const Point2 normal{-edges.y / edge_length, edges.x / edge_length};
   const double across = shift.x * normal.x + shift.y * normal.y;
   return film_motion_of({across * normal.x, across * normal.y});
 }
