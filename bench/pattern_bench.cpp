@@ -3,6 +3,7 @@
 // set from scratch, which the renderer does once per size and then reuses.
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "core/hash.h"
@@ -24,6 +25,27 @@ void per_pixel(benchmark::State& state, const std::string& name, bool padded) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// A 4x4 packet of pixels at once, as the renderer asks (render/frame_renderer.cpp); points per
+// second, as above.
+void per_packet(benchmark::State& state, const std::string& name, bool padded) {
+  const auto pattern = make_pattern(
+      {.name = name, .dims = 3, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube});
+  constexpr int packet = 16;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<SamplePoint> points(packet * n);
+  std::vector<std::size_t> placed(packet);
+  std::vector<std::uint64_t> keys(packet);
+  pattern->generate(0, {points.data(), n});
+  int block = 0;
+  for (auto _ : state) {
+    for (int lane = 0; lane < packet; ++lane) keys[lane] = pixel_key(1, 0, block, lane);
+    ++block;
+    pattern->generate_pixels(keys, points, placed);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * packet * state.range(0));
 }
 
 void design_best_candidate(benchmark::State& state) {
@@ -55,6 +77,16 @@ const bool registered = [] {
       ->Arg(16)
       ->Arg(64)
       ->Arg(256);
+  // What auto picks among, at the small n where a pixel's points cost most per point.
+  for (const char* name : {"sobol", "hammersley", "halton"}) {
+    for (const bool padded : {false, true}) {
+      benchmark::RegisterBenchmark(
+          ("per_packet/" + std::string(name) + (padded ? "+padded" : "")).c_str(), per_packet, name,
+          padded)
+          ->Arg(4)
+          ->Arg(16);
+    }
+  }
   benchmark::RegisterBenchmark("design/best-candidate", design_best_candidate)
       ->Arg(16)
       ->Arg(64)

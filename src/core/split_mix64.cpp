@@ -23,15 +23,15 @@ void fill_from(const std::uint64_t* bases, std::uint64_t offset, std::size_t cou
 
 }  // namespace
 
-void SplitMix64::fill_each(std::span<const std::uint64_t> keys, std::size_t n,
-                           std::uint64_t* out) {
-  // A key's state, as the constructor sets it for stream 0.
-  fill_from(keys.data(), SplitMix64(0).state_, keys.size(), n, out);
+void SplitMix64::fill_each(std::span<const std::uint64_t> keys, std::size_t n, std::uint64_t* out,
+                           std::uint64_t stream) {
+  // A key's state, as the constructor sets it for the stream.
+  fill_from(keys.data(), SplitMix64(0, stream).state_, keys.size(), n, out);
 }
 
 void SplitMix64::fill(std::span<std::uint64_t> out) {
   fill_from(&state_, 0, 1, out.size(), out.data());
-  state_ += out.size() * gamma;
+  discard(out.size());
 }
 
 }  // namespace shutter

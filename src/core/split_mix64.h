@@ -29,9 +29,12 @@ class SplitMix64 {
 
   // The next out.size() outputs, exactly as that many next_u64() calls would give them.
   void fill(std::span<std::uint64_t> out);
-  // The first n outputs of SplitMix64(keys[p]) for every key, to out[p·n, (p+1)·n): several
-  // pixels' draws in one vectorised loop.
-  static void fill_each(std::span<const std::uint64_t> keys, std::size_t n, std::uint64_t* out);
+  // Skips the next count outputs, as that many next_u64() calls would.
+  constexpr void discard(std::uint64_t count) { state_ += count * gamma; }
+  // The first n outputs of SplitMix64(keys[p], stream) for every key, to out[p·n, (p+1)·n):
+  // several pixels' draws in one vectorised loop.
+  static void fill_each(std::span<const std::uint64_t> keys, std::size_t n, std::uint64_t* out,
+                        std::uint64_t stream = 0);
 
   // Uniform in [0, 1) at a resolution of 2^-32: far finer than any pixel or shutter needs,
   // exact in a double, never 1.

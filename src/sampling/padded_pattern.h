@@ -25,8 +25,15 @@ class PaddedPattern final : public Pattern {
     return t;
   }
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
+  void generate_pixels(std::span<const std::uint64_t> keys, std::span<SamplePoint> out,
+                       std::span<std::size_t> placed) const override;
 
  private:
+  // The times of out's points, from their draws (a place within its slab each, then the
+  // slabs' order at draws[out.size()]); rng is their stream past those draws, for the order's
+  // rare rejected fields.
+  void pad_times(const std::uint64_t* draws, SplitMix64& rng, std::span<SamplePoint> out) const;
+
   std::unique_ptr<Pattern> spatial_;
   SlabShuffles shuffles_;
 };
