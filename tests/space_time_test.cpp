@@ -300,6 +300,35 @@ TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
   EXPECT_EQ(automatic.chosen(64, {}).name(), "sobol");
 }
 
+// A model cell tells a lattice from a net where the pixel's own tilt does. At a thousand
+// points Hammersley's i/n lattice loses much of its lead over Sobol' to a tilt of a few
+// degrees, so a cell whose trials tilt much more than the pixel's content would call them
+// equal where the pixel, and the rendered frame, find Hammersley clearly better. The motions
+// are the picket fence's at 320x180 (frame 20, row 96), each within a degree of x.
+TEST(SpaceTime, ModelCellsJudgeANearAxisHeadingAsItTilts) {
+  const auto hammersley = make_pattern({.name = "hammersley", .space_time = SpaceTime::Cube});
+  const auto sobol = make_pattern({.name = "sobol", .space_time = SpaceTime::Cube});
+  constexpr std::size_t n = 1024;
+  struct Pickets {
+    double speed, tilt, width, period;
+  };
+  for (const Pickets p :
+       {Pickets{0.615, 0.0106, 0.269, 0.673}, Pickets{1.034, 0.0033, 0.451, 1.128},
+        Pickets{1.560, 0.0040, 0.679, 1.698}}) {
+    PixelMotion motion = along_x(p.speed, p.width, p.period);
+    motion.heading_x = std::cos(p.tilt);
+    motion.heading_y = std::sin(p.tilt);
+    MovingBar own{.speed = p.speed, .width = p.width, .period = p.period};
+    own.angle_min = own.angle_max = p.tilt;
+    auto sobol_over_hammersley = [&](const MovingBar& bar) {
+      const auto trials = draw_bars(bar, 2000);
+      return moving_bar_mse(*sobol, trials, n) / moving_bar_mse(*hammersley, trials, n);
+    };
+    EXPECT_GT(sobol_over_hammersley(own), 1.5) << p.speed;
+    EXPECT_GT(sobol_over_hammersley(ModelVerdicts::model_bar(motion)), 1.1) << p.speed;
+  }
+}
+
 // The fence tells each pixel what moves through it: its pickets, as wide and as far apart as
 // the camera shows them there, moving along it.
 TEST(SpaceTime, PixelMotionKnowsTheFencesPickets) {

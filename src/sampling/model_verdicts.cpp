@@ -12,15 +12,18 @@ namespace shutter {
 namespace {
 
 // The bands of the motion's angle from the x axis (a heading's |cos| and |sin| fold it into the
-// first quadrant) that the model tells apart: along x within a sixteenth of a right angle, near
-// x, diagonal, near y, along y. The narrow bands at the axes, because a lattice coordinate
-// (Hammersley's i/n) integrates content moving along it far better than content moving a
-// little across it.
+// first quadrant) that the model tells apart: along x within a sixty-fourth of a right angle,
+// then a sixteenth, near x, diagonal, and the same towards y. The narrow bands at the axes,
+// because a lattice coordinate (Hammersley's i/n) integrates content moving along it far better
+// than content moving a little across it, the more so the more points it has: at a thousand,
+// a tilt of a few degrees already loses most of that.
 constexpr double heading_bands[] = {0,
+                                    std::numbers::pi / 128,
                                     std::numbers::pi / 32,
                                     std::numbers::pi / 8,
                                     3 * std::numbers::pi / 8,
                                     15 * std::numbers::pi / 32,
+                                    63 * std::numbers::pi / 128,
                                     std::numbers::pi / 2};
 constexpr int bands = static_cast<int>(std::size(heading_bands)) - 1;
 
@@ -154,7 +157,7 @@ MovingBar ModelVerdicts::model_bar(const PixelMotion& motion) {
 // needs no more.
 int ModelVerdicts::model_trials(std::size_t n) {
   return static_cast<int>(
-      std::clamp<std::size_t>((std::size_t{1} << 18) / model_points(n), 128, 512));
+      std::clamp<std::size_t>((std::size_t{1} << 18) / model_points(n), 512, 512));
 }
 
 std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const {
