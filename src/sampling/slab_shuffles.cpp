@@ -44,13 +44,18 @@ const std::vector<std::uint32_t>& every_permutation_twice_over(std::size_t n) {
   return tables[n];
 }
 
-SHUTTER_VECTOR_CLONES
-void write_strata(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
-                  std::uint32_t n, double* out, std::size_t stride) {
+void write_strata_scalar(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
+                         std::uint32_t n, double* out, std::size_t stride) {
   const double scale = slab_scale(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     out[i * stride] = slab_coordinate(slab_place(slabs[i], field(places[i], place_field)), scale);
   }
+}
+
+SHUTTER_VECTOR_CLONES
+void write_strata(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
+                  std::uint32_t n, double* out, std::size_t stride) {
+  write_strata_scalar(slabs, places, place_field, n, out, stride);
 }
 
 }  // namespace
@@ -80,7 +85,10 @@ void SlabShuffles::strata(std::uint64_t choice, std::span<const std::uint64_t> p
                           int place_field, SplitMix64& rng, double* out,
                           std::size_t stride) const {
   const auto n = static_cast<std::uint32_t>(places.size());
-  write_strata(order(n, choice, rng), places.data(), place_field, n, out, stride);
+  // A few slabs are no loop to vectorise: the call through the clones' dispatch would cost
+  // more than the writes.
+  const auto write = n <= 8 ? write_strata_scalar : write_strata;
+  write(order(n, choice, rng), places.data(), place_field, n, out, stride);
 }
 
 }  // namespace shutter
