@@ -198,7 +198,7 @@ TEST(SpaceTime, SpreadBarsDrawEachTrialsOwnBarWithinThem) {
 std::size_t model_best(const std::vector<const Pattern*>& candidates, std::size_t n,
                        const PixelMotion& motion) {
   const MovingBar bar = ModelVerdicts::model_bar(motion);
-  const auto trials = draw_bars(bar, ModelVerdicts::model_trials(n));
+  const auto trials = draw_bars(bar, ModelVerdicts::model_trials);
   std::size_t best = 0;
   double lowest = moving_bar_mse(*candidates[0], trials, n);
   for (std::size_t c = 1; c < candidates.size(); ++c) {

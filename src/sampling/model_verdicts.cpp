@@ -152,14 +152,6 @@ MovingBar ModelVerdicts::model_bar(const PixelMotion& motion) {
   return model_cell(motion).bar();
 }
 
-// Enough trials for a decision at small n, fewer at large n so that the points judged stay at
-// most about 2^18 a candidate and cell; a close cell, whose candidates are about as good,
-// needs no more.
-int ModelVerdicts::model_trials(std::size_t n) {
-  return static_cast<int>(
-      std::clamp<std::size_t>((std::size_t{1} << 18) / model_points(n), 512, 512));
-}
-
 std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const {
   const ModelCell cell = model_cell(motion);
   const std::size_t points = model_points(n);
@@ -189,13 +181,12 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) con
   // leader of those left: a clear cell costs two rounds, and each round after judges only the
   // candidates still close.
   constexpr int round = 128;
-  const int trials = model_trials(points);
   std::vector<std::vector<double>> errors(candidates_.size());
   std::vector<std::size_t> racing(candidates_.size());
   std::iota(racing.begin(), racing.end(), std::size_t{0});
   std::size_t leader = 0;
-  for (int judged = 0; judged < trials && racing.size() > 1;) {
-    const int count = std::min(round, trials - judged);
+  for (int judged = 0; judged < model_trials && racing.size() > 1;) {
+    const int count = std::min(round, model_trials - judged);
     const auto bars = draw_bars(bar, count, judged);
     for (const std::size_t c : racing) {
       const auto e = moving_bar_squared_errors(*candidates_[c], bars, points, judged);

@@ -25,10 +25,13 @@ class ModelVerdicts {
 
   // The index of the candidate the model finds the most accurate.
   std::size_t best(std::size_t n, const PixelMotion& motion) const;
-  // The bar of the model cell `motion` falls in, and the trials of it a verdict for n points
-  // judges at most: what the verdict is measured on.
+  // The bar of the model cell `motion` falls in, and the trials of it a verdict judges at
+  // most: what the verdict is measured on. As many at every n: a trial's error is already
+  // averaged over its n points, but how much the candidates' errors differ from one trial to
+  // the next does not shrink with n, and at a thousand points fewer trials reversed verdicts
+  // that many more confirm (docs/sampling.md).
   static MovingBar model_bar(const PixelMotion& motion);
-  static int model_trials(std::size_t n);
+  static constexpr int model_trials = 512;
 
  private:
   std::size_t measure(std::size_t n, const MovingBar& bar) const;
