@@ -29,14 +29,22 @@ std::vector<std::uint32_t> twice_over_permutation(std::size_t n, std::uint64_t s
 // one after another.
 constexpr std::size_t enumerated_below = 6;
 
-const std::vector<std::uint32_t>& every_permutation_twice_over(std::size_t n) {
+struct EnumeratedPermutations {
+  std::vector<std::uint32_t> twice_over;
+  std::uint32_t count = 0;  // n!, kept so that a pixel's pick is no division
+};
+
+const EnumeratedPermutations& every_permutation_twice_over(std::size_t n) {
   static const auto tables = [] {
-    std::array<std::vector<std::uint32_t>, enumerated_below> t;
+    std::array<EnumeratedPermutations, enumerated_below> t;
     for (std::size_t k = 1; k < enumerated_below; ++k) {
       std::vector<std::uint32_t> p(k);
       std::iota(p.begin(), p.end(), 0u);
       do {
-        for (int twice = 0; twice < 2; ++twice) t[k].insert(t[k].end(), p.begin(), p.end());
+        for (int twice = 0; twice < 2; ++twice) {
+          t[k].twice_over.insert(t[k].twice_over.end(), p.begin(), p.end());
+        }
+        ++t[k].count;
       } while (std::next_permutation(p.begin(), p.end()));
     }
     return t;
@@ -45,8 +53,7 @@ const std::vector<std::uint32_t>& every_permutation_twice_over(std::size_t n) {
 }
 
 void write_strata_scalar(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
-                         std::uint32_t n, double* out, std::size_t stride) {
-  const double scale = slab_scale(n);
+                         std::uint32_t n, double scale, double* out, std::size_t stride) {
   for (std::uint32_t i = 0; i < n; ++i) {
     out[i * stride] = slab_coordinate(slab_place(slabs[i], field(places[i], place_field)), scale);
   }
@@ -55,8 +62,17 @@ void write_strata_scalar(SlabShuffles::Order slabs, const std::uint64_t* places,
 SHUTTER_VECTOR_CLONES
 void write_strata(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
                   std::uint32_t n, double* out, std::size_t stride) {
-  write_strata_scalar(slabs, places, place_field, n, out, stride);
+  write_strata_scalar(slabs, places, place_field, n, slab_scale(n), out, stride);
 }
+
+// A few slabs are no loop to vectorise: the call through the clones' dispatch, and a division
+// for the scale, would cost more than the writes.
+constexpr std::uint32_t few_slabs = 8;
+constexpr auto few_slab_scales = [] {
+  std::array<double, few_slabs + 1> scales{};
+  for (std::uint32_t n = 1; n <= few_slabs; ++n) scales[n] = slab_scale(n);
+  return scales;
+}();
 
 }  // namespace
 
@@ -74,8 +90,8 @@ SlabShuffles::Order SlabShuffles::order(std::size_t n, std::uint64_t choice,
   const std::uint32_t s = field_below(field(choice, 2), count, rng);
   if (n < enumerated_below) {
     const auto& all = every_permutation_twice_over(n);
-    const auto permutations = static_cast<std::uint32_t>(all.size() / (2 * n));
-    return {all.data() + 2 * n * field_below(field(choice, 0), permutations, rng) + r, s, count};
+    return {all.twice_over.data() + 2 * n * field_below(field(choice, 0), all.count, rng) + r, s,
+            count};
   }
   const auto& pool = pool_.get(n);
   return {pool[field(choice, 0) % pool.size()].data() + r, s, count};
@@ -85,10 +101,12 @@ void SlabShuffles::strata(std::uint64_t choice, std::span<const std::uint64_t> p
                           int place_field, SplitMix64& rng, double* out,
                           std::size_t stride) const {
   const auto n = static_cast<std::uint32_t>(places.size());
-  // A few slabs are no loop to vectorise: the call through the clones' dispatch would cost
-  // more than the writes.
-  const auto write = n <= 8 ? write_strata_scalar : write_strata;
-  write(order(n, choice, rng), places.data(), place_field, n, out, stride);
+  const SlabShuffles::Order slabs = order(n, choice, rng);
+  if (n <= few_slabs) {
+    write_strata_scalar(slabs, places.data(), place_field, n, few_slab_scales[n], out, stride);
+  } else {
+    write_strata(slabs, places.data(), place_field, n, out, stride);
+  }
 }
 
 }  // namespace shutter
