@@ -222,6 +222,24 @@ TEST(SpaceTime, ModelCellsKeepWhatMovesWithinHalfAStep) {
   }
 }
 
+// A far fence's pickets, many to a domain, move a fraction of it in a shutter but pass nearly
+// a whole period: their cell keeps them as thin, as close and as fast for their period as
+// they are, not a still bar eight times wider.
+TEST(SpaceTime, ModelCellsKeepFinePicketsPassingPeriods) {
+  const PixelMotion far_pickets{.slowest = 0.042,
+                                .fastest = 0.042,
+                                .heading_x = 1,
+                                .heading_y = 0,
+                                .heading_known = true,
+                                .bar_width = 0.0183,
+                                .bar_period = 0.0457};
+  const MovingBar bar = ModelVerdicts::model_bar(far_pickets);
+  EXPECT_NEAR(std::log2(bar.width / 0.0183), 0, 0.5 * bar.size_spread + 1e-9);
+  EXPECT_NEAR(std::log2(bar.period / 0.0457), 0, 0.5 * bar.size_spread + 1e-9);
+  EXPECT_NEAR(std::log2((bar.speed / bar.period) / (0.042 / 0.0457)), 0,
+              0.5 * bar.speed_spread + 1e-9);
+}
+
 // A motion along x, its content being bars of this width repeating this far apart.
 PixelMotion along_x(double speed, double bar_width, double bar_period) {
   return {.slowest = speed,

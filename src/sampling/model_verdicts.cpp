@@ -69,10 +69,12 @@ struct Steps {
 };
 constexpr Steps coarse{2}, fine{8};
 
-// In octaves: below a quarter of a domain a shutter, still; speeds from 64; widths from 1/8 to
-// 64 domains (a bar wider than the domain still matters by how long it covers a point, its
-// width over its speed); periods beyond 1.5 times 64, one bar.
-constexpr int still_below = -2, fastest = 6, narrowest = -3, widest = 6, longest_period = 6;
+// In octaves: below a quarter of a domain a shutter, still, unless bars repeat closer and it
+// is a quarter of their period (a far fence's pickets, a few to a pixel, pass whole periods
+// while moving a fraction of a pixel); speeds from 64; widths from 1/64 to 64 domains (a bar
+// wider than the domain still matters by how long it covers a point, its width over its
+// speed); periods beyond 1.5 times 64, one bar.
+constexpr int still_below = -2, fastest = 6, narrowest = -6, widest = 6, longest_period = 6;
 
 ModelCell model_cell(const PixelMotion& motion) {
   ModelCell cell;
@@ -87,7 +89,9 @@ ModelCell model_cell(const PixelMotion& motion) {
       motion.bar_period < 1.5 * std::exp2(longest_period)) {
     cell.period = std::max(coarse.exponent_of(motion.bar_period), cell.width + 1);
   }
-  if (motion.fastest > 0 && std::log2(motion.fastest) >= still_below) {
+  const bool passes_periods =
+      cell.period != none && std::log2(motion.fastest / motion.bar_period) >= still_below;
+  if (motion.fastest > 0 && (std::log2(motion.fastest) >= still_below || passes_periods)) {
     const double speed = std::min(motion.fastest, std::exp2(fastest));
     cell.speed = cell.period == none ? coarse.exponent_of(speed)
                                      : fine.exponent_of(speed / motion.bar_period);
