@@ -30,15 +30,9 @@ MotionShapedPattern::Shape MotionShapedPattern::shape_for(std::size_t n,
 
 std::size_t MotionShapedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,
                                                  std::span<SamplePoint> out) const {
-  switch (shape_for(out.size(), motion)) {
-    case Shape::Joint:
-      return joint_->generate(key, out);
-    case Shape::Shaped:
-      return joint_->generate_moving(key, motion, out);
-    case Shape::Padded:
-      return padded_->generate(key, out);
-  }
-  return 0;
+  std::size_t placed = 0;
+  generate_moving_pixels({&key, 1}, motion, out, {&placed, 1});
+  return placed;
 }
 
 void MotionShapedPattern::generate_moving_pixels(std::span<const std::uint64_t> keys,

@@ -29,11 +29,6 @@ class PaddedPattern final : public Pattern {
                        std::span<std::size_t> placed) const override;
 
  private:
-  // The times of out's points, from their draws (a place within its slab each, then the
-  // slabs' order at draws[out.size()]); rng is their stream past those draws, for the order's
-  // rare rejected fields.
-  void pad_times(const std::uint64_t* draws, SplitMix64& rng, std::span<SamplePoint> out) const;
-
   std::unique_ptr<Pattern> spatial_;
   SlabShuffles shuffles_;
 };
