@@ -33,6 +33,24 @@ std::tuple<std::size_t, std::size_t, std::size_t> grid(const Strata& s) {
   return {s.nx, s.ny, s.nt};
 }
 
+// The share of a 200 x 200 x 64 midpoint grid over (x, y, t) that sees the trial's bar: what
+// its exact value is the limit of.
+double midpoint_grid_value(const BarTrial& trial) {
+  constexpr int side = 200, slabs = 64;
+  std::vector<SamplePoint> row;
+  std::size_t seen = 0;
+  for (int i = 0; i < side; ++i) {
+    row.clear();
+    for (int j = 0; j < side; ++j) {
+      for (int k = 0; k < slabs; ++k) {
+        row.push_back({(i + 0.5) / side, (j + 0.5) / side, (k + 0.5) / slabs});
+      }
+    }
+    seen += points_seeing(trial, row);
+  }
+  return static_cast<double>(seen) / (side * side * slabs);
+}
+
 // A pixel moving at `speed` in no known direction.
 PixelMotion moving_at(double speed) {
   return {.slowest = speed, .fastest = speed};
@@ -94,9 +112,8 @@ TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
         const std::uint64_t key = pixel_key(8, 3, k, 1);
         std::size_t placed = 0;
         pattern->generate_moving_pixels({&key, 1}, motion, points, {&placed, 1});
-        double estimate = 0;
-        for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(bars[k], points[i]);
-        const double error = estimate / static_cast<double>(placed) - bars[k].exact;
+        const auto seen = static_cast<double>(points_seeing(bars[k], {points.data(), placed}));
+        const double error = seen / static_cast<double>(placed) - bars[k].exact;
         sum += error;
         squares += error * error;
       }
@@ -114,7 +131,6 @@ TEST(SpaceTime, RepeatedBarsIntegrateExactlyAtTheirAngles) {
       {.speed = 0, .width = 0.2, .period = 0.5},
       {.speed = 0.9, .width = 0.4, .period = 1.1},
       {.speed = 3, .width = 0.25, .period = 0.7, .angle_min = 0.4, .angle_max = 1.1}};
-  constexpr int side = 200, slabs = 64;
   for (const MovingBar& bar : bars) {
     std::set<int> quadrants;
     for (std::uint64_t key = 1; key <= 24; ++key) {
@@ -124,15 +140,7 @@ TEST(SpaceTime, RepeatedBarsIntegrateExactlyAtTheirAngles) {
       EXPECT_LE(angle, bar.angle_max + 1e-12);
       quadrants.insert(2 * (trial.cos_angle < 0) + (trial.sin_angle < 0));
       if (key > 3) continue;
-      double sum = 0;
-      for (int i = 0; i < side; ++i) {
-        for (int j = 0; j < side; ++j) {
-          for (int k = 0; k < slabs; ++k) {
-            sum += bar_value(trial, {(i + 0.5) / side, (j + 0.5) / side, (k + 0.5) / slabs});
-          }
-        }
-      }
-      EXPECT_NEAR(trial.exact, sum / (side * side * slabs), 2e-3) << bar.speed;
+      EXPECT_NEAR(trial.exact, midpoint_grid_value(trial), 2e-3) << bar.speed;
     }
     EXPECT_EQ(quadrants.size(), 4u) << bar.speed;
   }
@@ -180,16 +188,7 @@ TEST(SpaceTime, SpreadBarsDrawEachTrialsOwnBarWithinThem) {
   EXPECT_LT(highest_width / lowest_width, std::exp2(bar.size_spread));
   EXPECT_GT(highest_width / lowest_width, std::exp2(0.9 * bar.size_spread));
   const BarTrial trial = draw_bar(bar, 5);
-  constexpr int side = 200, slabs = 64;
-  double sum = 0;
-  for (int i = 0; i < side; ++i) {
-    for (int j = 0; j < side; ++j) {
-      for (int k = 0; k < slabs; ++k) {
-        sum += bar_value(trial, {(i + 0.5) / side, (j + 0.5) / side, (k + 0.5) / slabs});
-      }
-    }
-  }
-  EXPECT_NEAR(trial.exact, sum / (side * side * slabs), 2e-3);
+  EXPECT_NEAR(trial.exact, midpoint_grid_value(trial), 2e-3);
 }
 
 // The candidate the model, on all the trials of the cell `motion` falls in, finds the most

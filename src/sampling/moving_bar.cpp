@@ -36,26 +36,43 @@ SliceDensity slice_density(double c, double s) {
 }
 
 // For one point at u along the normal, the fraction of the shutter a bar starting at `start`
-// covers it.
-double time_covered(const MovingBar& bar, double start, double u) {
-  if (bar.speed == 0) return u >= start && u <= start + bar.width ? 1 : 0;
-  const double enter = (u - start - bar.width) / bar.speed, leave = (u - start) / bar.speed;
-  return std::max(0.0, std::min(1.0, leave) - std::max(0.0, enter));
-}
+// covers it. Made once per trial, so that what it divides by is divided by once.
+//   - One bar covers the point from when its far edge reaches it until its near edge leaves.
+//   - Bars repeating every period cover it while (u - start - speed·t) modulo the period is
+//     under the width, and the measure of {z in [0, x] : frac(z) < d} is
+//     floor(x)·d + min(frac(x), d), so whatever the speed, it is two evaluations of that.
+class CoveredTime {
+ public:
+  CoveredTime(const MovingBar& bar, double start)
+      : bar_(bar),
+        start_(start),
+        per_speed_(bar.speed > 0 ? 1 / bar.speed : 0),
+        per_period_(bar.period > 0 ? 1 / bar.period : 0),
+        duty_(bar.width * per_period_),
+        periods_(bar.speed * per_period_),
+        per_periods_(periods_ > 0 ? 1 / periods_ : 0) {}
 
-// The same for bars repeating every period: the point is covered while (u - start - speed·t)
-// modulo the period is under the width, and the measure of {z in [0, x] : frac(z) < d} is
-// floor(x)·d + min(frac(x), d), so whatever the speed, it is two evaluations of that.
-double time_covered_repeated(const MovingBar& bar, double start, double u) {
-  const double d = bar.width / bar.period, z = (u - start) / bar.period;
-  if (bar.speed == 0) return z - std::floor(z) <= d ? 1 : 0;
-  auto covered_below = [d](double x) {
-    const double whole = std::floor(x);
-    return whole * d + std::min(x - whole, d);
-  };
-  const double periods = bar.speed / bar.period;  // that pass in the shutter
-  return (covered_below(z) - covered_below(z - periods)) / periods;
-}
+  double operator()(double u) const { return bar_.period > 0 ? repeated(u) : one_bar(u); }
+
+ private:
+  double one_bar(double u) const {
+    if (bar_.speed == 0) return u >= start_ && u <= start_ + bar_.width ? 1 : 0;
+    const double enter = (u - start_ - bar_.width) * per_speed_, leave = (u - start_) * per_speed_;
+    return std::max(0.0, std::min(1.0, leave) - std::max(0.0, enter));
+  }
+  double repeated(double u) const {
+    const double z = (u - start_) * per_period_;
+    if (bar_.speed == 0) return z - std::floor(z) <= duty_ ? 1 : 0;
+    auto covered_below = [this](double x) {
+      const double whole = std::floor(x);
+      return whole * duty_ + std::min(x - whole, duty_);
+    };
+    return (covered_below(z) - covered_below(z - periods_)) * per_periods_;
+  }
+
+  const MovingBar& bar_;
+  double start_, per_speed_, per_period_, duty_, periods_, per_periods_;
+};
 
 // Where along the normal, within [low, high], the covered time has a kink for the bar edge at
 // `edge` (its start, or past it by the width, the speed or both): there, or at every period
@@ -113,15 +130,14 @@ double exact_value(const MovingBar& bar, const SliceDensity& density, double sta
   for (double& k : kinks) k = std::clamp(k, low, high);
   std::sort(kinks.begin(), kinks.end());
   const double node = 0.5 / std::numbers::sqrt3;
+  const CoveredTime covered(bar, start);
   double exact = 0;
   for (std::size_t i = 0; i + 1 < kinks.size(); ++i) {
     const double from = kinks[i], to = kinks[i + 1];
     if (to <= from) continue;
     const double mid = 0.5 * (from + to), length = to - from;
     for (const double u : {mid - node * length, mid + node * length}) {
-      const double covered =
-          bar.period > 0 ? time_covered_repeated(bar, start, u) : time_covered(bar, start, u);
-      exact += 0.5 * length * covered * density(u);
+      exact += 0.5 * length * covered(u) * density(u);
     }
   }
   return exact;
@@ -155,14 +171,24 @@ PixelMotion bar_motion(const BarTrial& trial) {
           .bar_period = bar.period};
 }
 
-double bar_value(const BarTrial& trial, const SamplePoint& p) {
+std::size_t points_seeing(const BarTrial& trial, std::span<const SamplePoint> points) {
   const MovingBar& bar = trial.bar;
-  const double u = p.x * trial.cos_angle + p.y * trial.sin_angle - bar.speed * p.t;
+  const double c = trial.cos_angle, s = trial.sin_angle, v = bar.speed, start = trial.start;
+  std::size_t seen = 0;
   if (bar.period > 0) {
-    const double into = u - trial.start;
-    return into - bar.period * std::floor(into / bar.period) <= bar.width ? 1 : 0;
+    // By the period's inverse: a judgement's cost is mostly this loop, and a division in it.
+    const double period = bar.period, per_period = 1 / bar.period;
+    for (const SamplePoint& p : points) {
+      const double into = p.x * c + p.y * s - v * p.t - start;
+      seen += into - period * std::floor(into * per_period) <= bar.width;
+    }
+  } else {
+    for (const SamplePoint& p : points) {
+      const double u = p.x * c + p.y * s - v * p.t;
+      seen += u >= start && u <= start + bar.width;
+    }
   }
-  return u >= trial.start && u <= trial.start + bar.width ? 1 : 0;
+  return seen;
 }
 
 std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
@@ -176,21 +202,37 @@ std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
 std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
                                               std::span<const BarTrial> trials, std::size_t n,
                                               std::size_t first) {
-  // A scratch of this call's own, not a thread's: asking a pattern for a moving pixel's points
-  // may measure a model cell of its own (sampling/model_verdicts.h), which comes back here on
-  // the same thread while this call's points are being written. One allocation a call, which
-  // judges a round of trials.
-  std::vector<SamplePoint> points(n);
+  // Points that do not follow the motion come a batch of trials at once, as a packet's pixels
+  // do, at most about 2^16 points a batch. The scratch is this call's own, not a thread's:
+  // asking a pattern for a moving pixel's points may measure a model cell of its own
+  // (sampling/model_verdicts.h), which comes back here on the same thread meanwhile.
+  if (trials.empty()) return {};
+  const bool batched = !pattern.traits().follows_motion;
+  const std::size_t batch =
+      batched ? std::clamp<std::size_t>((1 << 16) / std::max<std::size_t>(n, 1), 1, trials.size())
+              : 1;
+  std::vector<std::uint64_t> keys(batch);
+  std::vector<SamplePoint> points(batch * n);
+  std::vector<std::size_t> placed(batch);
   std::vector<double> squared;
-  for (std::size_t k = 0; k < trials.size(); ++k) {
-    const PixelMotion motion = bar_motion(trials[k]);
-    const std::uint64_t key = pixel_key(2024, 1, static_cast<int>(first + k), static_cast<int>(n));
-    std::size_t placed = 0;
-    pattern.generate_moving_pixels({&key, 1}, motion, points, {&placed, 1});
-    double estimate = 0;
-    for (std::size_t i = 0; i < placed; ++i) estimate += bar_value(trials[k], points[i]);
-    const double error = estimate / static_cast<double>(placed ? placed : 1) - trials[k].exact;
-    squared.push_back(error * error);
+  for (std::size_t from = 0; from < trials.size(); from += batch) {
+    const std::size_t count = std::min(batch, trials.size() - from);
+    for (std::size_t k = 0; k < count; ++k) {
+      keys[k] = pixel_key(2024, 1, static_cast<int>(first + from + k), static_cast<int>(n));
+    }
+    const std::span<SamplePoint> out{points.data(), count * n};
+    if (batched) {
+      pattern.generate_pixels({keys.data(), count}, out, {placed.data(), count});
+    } else {
+      pattern.generate_moving_pixels({keys.data(), 1}, bar_motion(trials[from]), out, placed);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto seen = points_seeing(trials[from + k], out.subspan(k * n, placed[k]));
+      const double error =
+          static_cast<double>(seen) / static_cast<double>(placed[k] ? placed[k] : 1) -
+          trials[from + k].exact;
+      squared.push_back(error * error);
+    }
   }
   return squared;
 }

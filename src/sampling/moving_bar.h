@@ -40,8 +40,8 @@ struct BarTrial {
 BarTrial draw_bar(const MovingBar& bar, std::uint64_t key);
 // How the bar moves, as the renderer would tell a pattern (Pattern::generate_moving_pixels).
 PixelMotion bar_motion(const BarTrial& trial);
-// 1 where the sample sees the trial's bar, else 0.
-double bar_value(const BarTrial& trial, const SamplePoint& p);
+// How many of the samples see the trial's bar.
+std::size_t points_seeing(const BarTrial& trial, std::span<const SamplePoint> points);
 
 // The MSE of the n-point estimate over `trials` pixels, each the pattern's points for a pixel
 // moving with the bar (Pattern::generate_moving_pixels). Deterministic: the trials' keys are
