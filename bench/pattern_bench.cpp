@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/hash.h"
@@ -48,6 +49,24 @@ void per_packet(benchmark::State& state, const std::string& name, bool padded) {
   state.SetItemsProcessed(state.iterations() * packet * state.range(0));
 }
 
+// One model cell's verdict for auto (sampling/model_verdicts.h), measured from scratch each
+// time: a spoke near the wagon wheel's hub at 640x360 (eight domains wide, repeating every
+// thirty-two, passing most of a period in the shutter) and a far picket (a quarter of a domain
+// wide, repeating every domain, moving a tenth of one). A fresh pattern each iteration, so
+// that no verdict is kept; a cell's verdicts per second.
+void model_cell(benchmark::State& state, const PixelMotion& motion) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<SamplePoint> points(n);
+  std::size_t placed = 0;
+  const std::uint64_t key = pixel_key(1, 0, 0, 0);
+  for (auto _ : state) {
+    const auto pattern = make_pattern({.name = "auto", .dims = 3, .space_time = SpaceTime::Motion});
+    pattern->generate_moving_pixels({&key, 1}, motion, points, {&placed, 1});
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void design_best_candidate(benchmark::State& state) {
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -86,6 +105,27 @@ const bool registered = [] {
           ->Arg(4)
           ->Arg(16);
     }
+  }
+  const PixelMotion spoke{.slowest = 29,
+                          .fastest = 29,
+                          .heading_x = 0.8,
+                          .heading_y = 0.6,
+                          .heading_known = true,
+                          .bar_width = 8,
+                          .bar_period = 32};
+  const PixelMotion picket{.slowest = 0.1,
+                           .fastest = 0.1,
+                           .heading_x = 1,
+                           .heading_y = 0.01,
+                           .heading_known = true,
+                           .bar_width = 0.25,
+                           .bar_period = 1};
+  for (const auto& [name, motion] : {std::pair{"spoke", spoke}, std::pair{"picket", picket}}) {
+    benchmark::RegisterBenchmark(("model_cell/" + std::string(name)).c_str(), model_cell, motion)
+        ->Arg(4)
+        ->Arg(16)
+        ->Arg(64)
+        ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("design/best-candidate", design_best_candidate)
       ->Arg(16)
