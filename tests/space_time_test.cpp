@@ -53,6 +53,14 @@ double midpoint_grid_value(const BarTrial& trial) {
   return static_cast<double>(seen) / (side * side * slabs);
 }
 
+// One pixel's points, moving as `motion` says, as the renderer asks for a packet's.
+std::size_t moving_points(const Pattern& pattern, std::uint64_t key, const PixelMotion& motion,
+                          std::span<SamplePoint> out) {
+  std::size_t placed = 0;
+  pattern.generate_moving_pixels({&key, 1}, motion, out, {&placed, 1});
+  return placed;
+}
+
 // A pixel moving at `speed` in no known direction.
 PixelMotion moving_at(double speed) {
   return {.slowest = speed, .fastest = speed};
@@ -82,7 +90,7 @@ TEST(SpaceTime, ShapedJitteredPutsOnePointInEachStratum) {
     const PixelMotion motion = moving_at(speed);
     const Strata s = motion_strata(64, motion);
     for (std::uint64_t key : {1u, 2u, 3u}) {
-      ASSERT_EQ(pattern->generate_moving(key, motion, points), 64u);
+      ASSERT_EQ(moving_points(*pattern, key, motion, points), 64u);
       std::map<std::tuple<int, int, int>, int> cells;
       for (const SamplePoint& p : points) {
         ++cells[{static_cast<int>(p.x * s.nx), static_cast<int>(p.y * s.ny),
@@ -316,7 +324,7 @@ TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
     ASSERT_EQ(pattern->generate(key, a), 64u);
     ASSERT_EQ(sobol->generate(key, b), 64u);
     EXPECT_EQ(a, b);
-    ASSERT_EQ(pattern->generate_moving(key, {}, a), 64u);
+    ASSERT_EQ(moving_points(*pattern, key, {}, a), 64u);
     EXPECT_EQ(a, b);
   }
   const PixelMotion pickets = along_x(0.1, 0.044, 0.11);

@@ -31,10 +31,6 @@ class AutoPattern final : public Pattern {
                        std::span<std::size_t> placed) const override {
     usual().generate_pixels(keys, out, placed);
   }
-  std::size_t generate_moving(std::uint64_t key, const PixelMotion& motion,
-                              std::span<SamplePoint> out) const override {
-    return chosen(out.size(), motion).generate(key, out);
-  }
   void generate_moving_pixels(std::span<const std::uint64_t> keys, const PixelMotion& motion,
                               std::span<SamplePoint> out,
                               std::span<std::size_t> placed) const override {

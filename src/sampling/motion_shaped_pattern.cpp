@@ -28,13 +28,6 @@ MotionShapedPattern::Shape MotionShapedPattern::shape_for(std::size_t n,
   return joint_or_padded_.best(n, motion) == 0 ? Shape::Joint : Shape::Padded;
 }
 
-std::size_t MotionShapedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,
-                                                 std::span<SamplePoint> out) const {
-  std::size_t placed = 0;
-  generate_moving_pixels({&key, 1}, motion, out, {&placed, 1});
-  return placed;
-}
-
 void MotionShapedPattern::generate_moving_pixels(std::span<const std::uint64_t> keys,
                                                  const PixelMotion& motion,
                                                  std::span<SamplePoint> out,

@@ -32,8 +32,6 @@ class MotionShapedPattern final : public Pattern {
                        std::span<std::size_t> placed) const override {
     joint_->generate_pixels(keys, out, placed);
   }
-  std::size_t generate_moving(std::uint64_t key, const PixelMotion& motion,
-                              std::span<SamplePoint> out) const override;
   void generate_moving_pixels(std::span<const std::uint64_t> keys, const PixelMotion& motion,
                               std::span<SamplePoint> out,
                               std::span<std::size_t> placed) const override;

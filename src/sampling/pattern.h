@@ -19,7 +19,7 @@ struct PatternTraits {
   bool progressive = false;  // every prefix of a set is itself a well-spread set
   bool needs_count = false;  // the set depends on n (asking for more points changes all of them)
   bool can_fail = false;     // may place fewer points than asked for
-  bool shapes_to_motion = false;  // generate_moving() shapes its strata to the motion
+  bool shapes_to_motion = false;  // generate_shaped_pixels() shapes its strata to the motion
   // It picks each pixel's points by the pixel's motion (--space-time motion), which the
   // renderer then computes and passes to generate_moving_pixels().
   bool follows_motion = false;
@@ -57,24 +57,13 @@ class Pattern {
     }
   }
 
-  // The points of a pixel whose content moves as `motion` says (sampling/space_time.h), from a
-  // pattern that shapes its strata to it (PatternTraits::shapes_to_motion); the others give
-  // generate()'s points.
-  virtual std::size_t generate_moving(std::uint64_t key, const PixelMotion& /*motion*/,
-                                      std::span<SamplePoint> out) const {
-    return generate(key, out);
-  }
-
-  // generate_moving() for pixels that all move as `motion` says, out as generate_pixels()
-  // lays them out: a packet at once, for the patterns whose batches are cheaper.
+  // The points of pixels whose content all moves as `motion` says (sampling/space_time.h), out
+  // as generate_pixels() lays them out, from a pattern that shapes its strata to it
+  // (PatternTraits::shapes_to_motion); the others give generate_pixels()'s points.
   virtual void generate_shaped_pixels(std::span<const std::uint64_t> keys,
-                                      const PixelMotion& motion, std::span<SamplePoint> out,
+                                      const PixelMotion& /*motion*/, std::span<SamplePoint> out,
                                       std::span<std::size_t> placed) const {
-    if (keys.empty()) return;
-    const std::size_t n = out.size() / keys.size();
-    for (std::size_t p = 0; p < keys.size(); ++p) {
-      placed[p] = generate_moving(keys[p], motion, out.subspan(p * n, n));
-    }
+    generate_pixels(keys, out, placed);
   }
 
   // generate_pixels() for pixels whose content all moves as `motion` says (the renderer asks

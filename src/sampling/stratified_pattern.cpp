@@ -118,13 +118,6 @@ const std::uint64_t* shaped_starts(const Strata& s, std::uint64_t span) {
 
 }  // namespace
 
-std::size_t StratifiedPattern::generate_moving(std::uint64_t key, const PixelMotion& motion,
-                                               std::span<SamplePoint> out) const {
-  std::size_t placed;
-  generate_shaped_pixels({&key, 1}, motion, out, {&placed, 1});
-  return placed;
-}
-
 void StratifiedPattern::generate_shaped_pixels(std::span<const std::uint64_t> keys,
                                                const PixelMotion& motion,
                                                std::span<SamplePoint> out,

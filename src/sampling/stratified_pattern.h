@@ -21,8 +21,6 @@ class StratifiedPattern final : public BasicPattern {
   StratifiedPattern(std::string name, int dims, double extent);
   std::size_t generate(std::uint64_t key, std::span<SamplePoint> out) const override;
   // In 3D, an nx × ny × nt grid shaped to the motion (sampling/space_time.h motion_strata).
-  std::size_t generate_moving(std::uint64_t key, const PixelMotion& motion,
-                              std::span<SamplePoint> out) const override;
   void generate_shaped_pixels(std::span<const std::uint64_t> keys, const PixelMotion& motion,
                               std::span<SamplePoint> out,
                               std::span<std::size_t> placed) const override;
