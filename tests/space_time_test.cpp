@@ -4,11 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <numeric>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -201,33 +199,20 @@ TEST(SpaceTime, SpreadBarsDrawEachTrialsOwnBarWithinThem) {
   EXPECT_NEAR(trial.exact, midpoint_grid_value(trial), 2e-3);
 }
 
-// The candidates a verdict of the model may name for n points moving as `motion` says: on all
-// the trials of its cell, the most accurate and any that does not trail it by three standard
-// errors of their paired difference in squared error. The race (ModelVerdicts) ends sooner,
-// once all but one are clearly behind or no more trials would part those left, so it names
-// one of these, not always the most accurate of equals.
-std::set<std::size_t> model_allows(const std::vector<const Pattern*>& candidates, std::size_t n,
-                                   const PixelMotion& motion) {
-  const auto trials = draw_bars(ModelVerdicts::model_bar(motion), ModelVerdicts::model_trials);
-  std::vector<std::vector<double>> errors;
-  for (const Pattern* c : candidates) errors.push_back(moving_bar_squared_errors(*c, trials, n));
-  const auto total = [](const std::vector<double>& e) {
-    return std::accumulate(e.begin(), e.end(), 0.0);
-  };
-  const auto best = std::ranges::min_element(errors, {}, total) - errors.begin();
-  std::set<std::size_t> allowed;
-  for (std::size_t c = 0; c < candidates.size(); ++c) {
-    double sum = 0, squares = 0;
-    for (std::size_t k = 0; k < trials.size(); ++k) {
-      const double d = errors[c][k] - errors[best][k];
-      sum += d;
-      squares += d * d;
-    }
-    const auto count = static_cast<double>(trials.size());
-    const double mean = sum / count, variance = squares / count - mean * mean;
-    if (mean * mean * count <= 9 * variance) allowed.insert(c);
+// The candidate the model, on all the trials of the cell `motion` falls in, finds the most
+// accurate for n points (the first of equals): what ModelVerdicts decides, without its race
+// (which can end sooner, once all but one are clearly behind).
+std::size_t model_best(const std::vector<const Pattern*>& candidates, std::size_t n,
+                       const PixelMotion& motion) {
+  const MovingBar bar = ModelVerdicts::model_bar(motion);
+  const auto trials = draw_bars(bar, ModelVerdicts::model_trials);
+  std::size_t best = 0;
+  double lowest = moving_bar_mse(*candidates[0], trials, n);
+  for (std::size_t c = 1; c < candidates.size(); ++c) {
+    const double mse = moving_bar_mse(*candidates[c], trials, n);
+    if (mse < lowest) best = c, lowest = mse;
   }
-  return allowed;
+  return best;
 }
 
 // A model cell keeps what decides a verdict within half its step: a bar much wider than the
@@ -283,9 +268,8 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
   const auto joint = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Cube});
   const auto padded = make_pattern({.name = "best-candidate", .space_time = SpaceTime::Padded});
   using Shape = MotionShapedPattern::Shape;
-  auto model_allows_shape = [&](const PixelMotion& motion, Shape shape) {
-    return model_allows({joint.get(), padded.get()}, 16, motion)
-        .contains(shape == Shape::Joint ? 0 : 1);
+  auto model_says = [&](const PixelMotion& motion) {
+    return model_best({joint.get(), padded.get()}, 16, motion) == 0 ? Shape::Joint : Shape::Padded;
   };
   const PixelMotion pickets = along_x(2, 0.87, 2.17);
   PixelMotion one_bar = pickets;
@@ -293,16 +277,16 @@ TEST(SpaceTime, JointOrPaddedFollowsTheModelForWhatMoves) {
   one_bar.bar_width = 2;
   one_bar.bar_period = 0;
   EXPECT_EQ(shaped.shape_for(16, pickets), Shape::Joint);
-  EXPECT_FALSE(model_allows_shape(pickets, Shape::Padded));
+  EXPECT_EQ(model_says(pickets), Shape::Joint);
   EXPECT_EQ(shaped.shape_for(16, one_bar), Shape::Padded);
-  EXPECT_FALSE(model_allows_shape(one_bar, Shape::Joint));
+  EXPECT_EQ(model_says(one_bar), Shape::Padded);
   for (const double speed : {0.3, 1.0, 5.0, 40.0}) {
     for (const double width : {0.1, 0.6, 3.0}) {
       PixelMotion m = pickets;
       m.slowest = m.fastest = speed;
       m.bar_width = width;
       m.bar_period = 2.5 * width;
-      EXPECT_TRUE(model_allows_shape(m, shaped.shape_for(16, m))) << speed << " " << width;
+      EXPECT_EQ(shaped.shape_for(16, m), model_says(m)) << speed << " " << width;
     }
   }
 }
@@ -334,9 +318,7 @@ TEST(SpaceTime, AutoTakesHammersleyWhereTheModelFindsItBetter) {
                                  .heading_y = 0.7071,
                                  .heading_known = true};
   for (const PixelMotion& motion : {pickets, diagonal_bar}) {
-    const Pattern& chosen = automatic.chosen(64, motion);
-    const auto index = std::ranges::find(listed, &chosen) - listed.begin();
-    EXPECT_TRUE(model_allows(listed, 64, motion).contains(index));
+    EXPECT_EQ(automatic.chosen(64, motion).name(), listed[model_best(listed, 64, motion)]->name());
   }
   EXPECT_TRUE(automatic.chosen(64, pickets).name().starts_with("hammersley"));
   EXPECT_TRUE(automatic.chosen(64, diagonal_bar).name().starts_with("sobol"));

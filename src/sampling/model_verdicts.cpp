@@ -4,7 +4,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <numeric>
 
@@ -129,9 +128,9 @@ std::size_t model_points(std::size_t n) {
   return std::min<std::size_t>(n, 4096);
 }
 
-// By how many standard errors of their paired difference in squared error, squared, candidate
-// `behind` trails `leader` over the trials both were judged on; 0 where it does not trail.
-double squared_trail(const std::vector<double>& leader, const std::vector<double>& behind) {
+// Whether candidate `behind` trails `leader` by three standard errors of their paired
+// difference in squared error, over the trials both were judged on.
+bool clearly_behind(const std::vector<double>& leader, const std::vector<double>& behind) {
   double sum = 0, squares = 0;
   for (std::size_t k = 0; k < leader.size(); ++k) {
     const double d = behind[k] - leader[k];
@@ -140,11 +139,8 @@ double squared_trail(const std::vector<double>& leader, const std::vector<double
   }
   const auto judged = static_cast<double>(leader.size());
   const double mean = sum / judged, variance = squares / judged - mean * mean;
-  if (mean <= 0) return 0;
-  return variance > 0 ? mean * mean * judged / variance : std::numeric_limits<double>::infinity();
+  return mean > 0 && mean * mean * judged > 9 * variance;
 }
-
-constexpr double clearly = 3 * 3;  // three standard errors, squared
 
 }  // namespace
 
@@ -185,10 +181,9 @@ std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const 
 
 std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) const {
   // A race: the trials come in rounds, and from the second round on a candidate three standard
-  // errors behind the leader is out. It ends when one is left, at the last trial, or once no
-  // more trials would part those left, with the leader of those left: a clear cell costs two
-  // rounds, each round after judges only the candidates still close, and candidates too close
-  // to part (most cells at a few points, where a trial's error is noisy) stop with the leader.
+  // errors behind the leader is out. It ends when one is left or at the last trial, with the
+  // leader of those left: a clear cell costs two rounds, and each round after judges only the
+  // candidates still close.
   constexpr int round = 128;
   std::vector<std::vector<double>> errors(candidates_.size());
   std::vector<std::size_t> racing(candidates_.size());
@@ -207,15 +202,7 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) con
     };
     leader = *std::ranges::min_element(racing, {}, total);
     if (judged < 2 * round) continue;
-    std::vector<double> trails(candidates_.size());
-    for (const std::size_t c : racing) trails[c] = squared_trail(errors[leader], errors[c]);
-    std::erase_if(racing, [&](std::size_t c) { return trails[c] > clearly; });
-    // A squared trail grows as the trials' count does, its mean and spread kept: where none
-    // left would pass three standard errors at the last trial so, more would not part them.
-    const double growth = static_cast<double>(model_trials) / judged;
-    if (std::ranges::none_of(racing, [&](std::size_t c) { return trails[c] * growth > clearly; })) {
-      break;
-    }
+    std::erase_if(racing, [&](std::size_t c) { return clearly_behind(errors[leader], errors[c]); });
   }
   return leader;
 }
