@@ -77,13 +77,13 @@ class CoveredTime {
 // Where along the normal, within [low, high], the covered time has a kink for the bar edge at
 // `edge` (its start, or past it by the width, the speed or both): there, or at every period
 // from there for repeated bars.
-void add_kinks(const MovingBar& bar, double edge, double low, double high,
+void add_kinks(const MovingBar& bar, double per_period, double edge, double low, double high,
                std::vector<double>& kinks) {
   if (bar.period <= 0) {
     kinks.push_back(edge);
     return;
   }
-  for (double k = std::ceil((low - edge) / bar.period); edge + k * bar.period <= high; ++k) {
+  for (double k = std::ceil((low - edge) * per_period); edge + k * bar.period <= high; ++k) {
     kinks.push_back(edge + k * bar.period);
   }
 }
@@ -125,8 +125,10 @@ double exact_value(const MovingBar& bar, const SliceDensity& density, double sta
   // calls nothing that comes back here.
   thread_local std::vector<double> kinks;
   kinks.assign({low, high, low + density.a, low + density.b});
-  const double w = bar.width, v = bar.speed;
-  for (const double offset : {0.0, w, v, w + v}) add_kinks(bar, start + offset, low, high, kinks);
+  const double w = bar.width, v = bar.speed, per_period = bar.period > 0 ? 1 / bar.period : 0;
+  for (const double offset : {0.0, w, v, w + v}) {
+    add_kinks(bar, per_period, start + offset, low, high, kinks);
+  }
   for (double& k : kinks) k = std::clamp(k, low, high);
   std::sort(kinks.begin(), kinks.end());
   const double node = 0.5 / std::numbers::sqrt3;
@@ -199,40 +201,76 @@ std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
   return drawn;
 }
 
+namespace {
+
+// The key of pixel k of the fixed sequence every judgement draws its points for.
+std::uint64_t trial_key(std::size_t k, std::size_t n) {
+  return pixel_key(2024, 1, static_cast<int>(k), static_cast<int>(n));
+}
+
+// The points of `count` pixels from `first` of a pattern that does not follow the motion, as a
+// packet's pixels come.
+void generate_fixed(const Pattern& pattern, std::size_t n, std::size_t first, std::size_t count,
+                    std::span<SamplePoint> out, std::span<std::size_t> placed) {
+  std::vector<std::uint64_t> keys(count);
+  for (std::size_t k = 0; k < count; ++k) keys[k] = trial_key(first + k, n);
+  pattern.generate_pixels(keys, out.first(count * n), placed.first(count));
+}
+
+double squared_error(const BarTrial& trial, std::span<const SamplePoint> points) {
+  const auto placed = static_cast<double>(points.size());
+  const double error =
+      static_cast<double>(points_seeing(trial, points)) / (placed > 0 ? placed : 1) - trial.exact;
+  return error * error;
+}
+
+}  // namespace
+
 std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
                                               std::span<const BarTrial> trials, std::size_t n,
                                               std::size_t first) {
-  // Points that do not follow the motion come a batch of trials at once, as a packet's pixels
-  // do, at most about 2^16 points a batch. The scratch is this call's own, not a thread's:
-  // asking a pattern for a moving pixel's points may measure a model cell of its own
-  // (sampling/model_verdicts.h), which comes back here on the same thread meanwhile.
+  // Points that do not follow the motion come a batch of trials at once, at most about 2^16
+  // points a batch. The scratch is this call's own, not a thread's: asking a pattern for a
+  // moving pixel's points may measure a model cell of its own (sampling/model_verdicts.h),
+  // which comes back here on the same thread meanwhile.
   if (trials.empty()) return {};
-  const bool batched = !pattern.traits().follows_motion;
+  const bool fixed = !pattern.traits().follows_motion;
   const std::size_t batch =
-      batched ? std::clamp<std::size_t>((1 << 16) / std::max<std::size_t>(n, 1), 1, trials.size())
-              : 1;
-  std::vector<std::uint64_t> keys(batch);
+      fixed ? std::clamp<std::size_t>((1 << 16) / std::max<std::size_t>(n, 1), 1, trials.size())
+            : 1;
   std::vector<SamplePoint> points(batch * n);
   std::vector<std::size_t> placed(batch);
   std::vector<double> squared;
   for (std::size_t from = 0; from < trials.size(); from += batch) {
     const std::size_t count = std::min(batch, trials.size() - from);
-    for (std::size_t k = 0; k < count; ++k) {
-      keys[k] = pixel_key(2024, 1, static_cast<int>(first + from + k), static_cast<int>(n));
-    }
-    const std::span<SamplePoint> out{points.data(), count * n};
-    if (batched) {
-      pattern.generate_pixels({keys.data(), count}, out, {placed.data(), count});
+    if (fixed) {
+      generate_fixed(pattern, n, first + from, count, points, placed);
     } else {
-      pattern.generate_moving_pixels({keys.data(), 1}, bar_motion(trials[from]), out, placed);
+      const std::uint64_t key = trial_key(first + from, n);
+      pattern.generate_moving_pixels({&key, 1}, bar_motion(trials[from]), points, placed);
     }
     for (std::size_t k = 0; k < count; ++k) {
-      const auto seen = points_seeing(trials[from + k], out.subspan(k * n, placed[k]));
-      const double error =
-          static_cast<double>(seen) / static_cast<double>(placed[k] ? placed[k] : 1) -
-          trials[from + k].exact;
-      squared.push_back(error * error);
+      squared.push_back(squared_error(trials[from + k], {points.data() + k * n, placed[k]}));
     }
+  }
+  return squared;
+}
+
+TrialPoints fixed_trial_points(const Pattern& pattern, std::size_t n, std::size_t count) {
+  TrialPoints drawn{.n = n,
+                    .points = std::vector<SamplePoint>(count * n),
+                    .placed = std::vector<std::size_t>(count)};
+  generate_fixed(pattern, n, 0, count, drawn.points, drawn.placed);
+  return drawn;
+}
+
+std::vector<double> moving_bar_squared_errors(const TrialPoints& points,
+                                              std::span<const BarTrial> trials, std::size_t first) {
+  std::vector<double> squared(trials.size());
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    const std::size_t pixel = first + k;
+    squared[k] =
+        squared_error(trials[k], {points.points.data() + pixel * points.n, points.placed[pixel]});
   }
   return squared;
 }
