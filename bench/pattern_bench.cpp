@@ -53,9 +53,9 @@ void per_packet(benchmark::State& state, const std::string& name, bool padded) {
 // time: a spoke near the wagon wheel's hub at 640x360 (eight domains wide, repeating every
 // thirty-two, passing most of a period in the shutter) and a far picket (a quarter of a domain
 // wide, repeating every domain, moving a tenth of one). A fresh pattern each iteration, so
-// that no verdict is kept, which has met one other cell of the same n untimed: what a render
-// pays for each new cell it meets, past the first (that one also draws every candidate's
-// trial points for the n). Cells per second.
+// that no verdict is kept, which has met one other cell of the same n untimed (building its
+// candidates' pools of sets for the n): what a render pays for each new cell it meets. Cells
+// per second.
 void model_cell(benchmark::State& state, const PixelMotion& motion) {
   const auto n = static_cast<std::size_t>(state.range(0));
   std::vector<SamplePoint> points(n);
