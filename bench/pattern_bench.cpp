@@ -3,6 +3,7 @@
 // set from scratch, which the renderer does once per size and then reuses.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,18 +54,19 @@ void per_packet(benchmark::State& state, const std::string& name, bool padded) {
 // time: a spoke near the wagon wheel's hub at 640x360 (eight domains wide, repeating every
 // thirty-two, passing most of a period in the shutter) and a far picket (a quarter of a domain
 // wide, repeating every domain, moving a tenth of one). A fresh pattern each iteration, so
-// that no verdict is kept, which has met one other cell of the same n untimed (building its
-// candidates' pools of sets for the n): what a render pays for each new cell it meets. Cells
-// per second.
+// that no verdict is kept, which has met one other cell of the same n untimed: what a render
+// pays for each new cell it meets, past the first (that one also draws every candidate's
+// trial points for the n). Cells per second.
 void model_cell(benchmark::State& state, const PixelMotion& motion) {
   const auto n = static_cast<std::size_t>(state.range(0));
   std::vector<SamplePoint> points(n);
   std::size_t placed = 0;
   const std::uint64_t key = pixel_key(1, 0, 0, 0);
   const PixelMotion other{.slowest = 3, .fastest = 3, .bar_width = 1};
+  std::unique_ptr<Pattern> pattern;  // the last one freed untimed, with the next made
   for (auto _ : state) {
     state.PauseTiming();
-    const auto pattern = make_pattern({.name = "auto", .dims = 3, .space_time = SpaceTime::Motion});
+    pattern = make_pattern({.name = "auto", .dims = 3, .space_time = SpaceTime::Motion});
     pattern->generate_moving_pixels({&key, 1}, other, points, {&placed, 1});
     state.ResumeTiming();
     pattern->generate_moving_pixels({&key, 1}, motion, points, {&placed, 1});

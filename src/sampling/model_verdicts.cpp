@@ -144,8 +144,20 @@ bool clearly_behind(const std::vector<double>& leader, const std::vector<double>
 
 }  // namespace
 
+// The most points a candidate's trials are kept for, per n: 1.5 MB each.
+constexpr std::size_t kept_trial_points = std::size_t{1} << 16;
+
 ModelVerdicts::ModelVerdicts(std::vector<const Pattern*> candidates)
-    : candidates_(std::move(candidates)), id_(next_id()) {}
+    : candidates_(std::move(candidates)),
+      id_(next_id()),
+      trial_points_(1, [this](std::size_t n, std::uint64_t) {
+        std::vector<TrialPoints> each;
+        for (const Pattern* c : candidates_) {
+          const bool kept = !c->traits().follows_motion && n * model_trials <= kept_trial_points;
+          each.push_back(kept ? fixed_trial_points(*c, n, model_trials) : TrialPoints{});
+        }
+        return each;
+      }) {}
 
 std::uint64_t ModelVerdicts::next_id() {
   static std::atomic<std::uint64_t> count{0};
@@ -188,12 +200,15 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) con
   std::vector<std::vector<double>> errors(candidates_.size());
   std::vector<std::size_t> racing(candidates_.size());
   std::iota(racing.begin(), racing.end(), std::size_t{0});
+  const std::vector<TrialPoints>& drawn = trial_points_.get(points).front();
   std::size_t leader = 0;
   for (int judged = 0; judged < model_trials && racing.size() > 1;) {
     const int count = std::min(round, model_trials - judged);
     const auto bars = draw_bars(bar, count, judged);
     for (const std::size_t c : racing) {
-      const auto e = moving_bar_squared_errors(*candidates_[c], bars, points, judged);
+      const auto e = drawn[c].n == points
+                         ? moving_bar_squared_errors(drawn[c], bars, judged)
+                         : moving_bar_squared_errors(*candidates_[c], bars, points, judged);
       errors[c].insert(errors[c].end(), e.begin(), e.end());
     }
     judged += count;

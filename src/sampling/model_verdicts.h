@@ -9,6 +9,7 @@
 #include "sampling/moving_bar.h"
 #include "sampling/pattern.h"
 #include "sampling/pixel_motion.h"
+#include "sampling/precomputed_sets.h"
 
 namespace shutter {
 
@@ -39,6 +40,10 @@ class ModelVerdicts {
 
   std::vector<const Pattern*> candidates_;
   std::uint64_t id_;  // distinct for every instance of the process
+  // Per n, each candidate's points for every trial: they do not depend on the cell, so the
+  // cells of one n draw them once (a candidate that follows the motion, or an n whose trials
+  // hold more than 2^16 points, draws its own per round; its TrialPoints stay empty).
+  PrecomputedSets<TrialPoints> trial_points_;
   // Filled once per cell and read for every packet: a map whose reads write nothing shared (a
   // reader-writer lock's count would move between the cores at every packet).
   mutable tbb::concurrent_unordered_map<std::uint64_t, std::size_t> verdicts_;

@@ -256,6 +256,25 @@ std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
   return squared;
 }
 
+TrialPoints fixed_trial_points(const Pattern& pattern, std::size_t n, std::size_t count) {
+  TrialPoints drawn{.n = n,
+                    .points = decltype(TrialPoints::points)(count * n),
+                    .placed = decltype(TrialPoints::placed)(count)};
+  generate_fixed(pattern, n, 0, count, drawn.points, drawn.placed);
+  return drawn;
+}
+
+std::vector<double> moving_bar_squared_errors(const TrialPoints& points,
+                                              std::span<const BarTrial> trials, std::size_t first) {
+  std::vector<double> squared(trials.size());
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    const std::size_t pixel = first + k;
+    squared[k] =
+        squared_error(trials[k], {points.points.data() + pixel * points.n, points.placed[pixel]});
+  }
+  return squared;
+}
+
 double moving_bar_mse(const Pattern& pattern, std::span<const BarTrial> trials, std::size_t n) {
   double sum = 0;
   for (const double e : moving_bar_squared_errors(pattern, trials, n)) sum += e;

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "core/mapped_allocator.h"
 #include "sampling/pattern.h"
 
 namespace shutter {
@@ -55,5 +56,20 @@ double moving_bar_mse(const Pattern& pattern, std::span<const BarTrial> trials, 
 std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
                                               std::span<const BarTrial> trials, std::size_t n,
                                               std::size_t first = 0);
+
+// The points of the first `count` pixels of that fixed sequence, n to a pixel, from a pattern
+// whose points do not follow the motion (!PatternTraits::follows_motion): the same for every
+// bar, so that a judge of many bars can draw them once. Pixel k's are points[k·n, k·n +
+// placed[k]).
+struct TrialPoints {
+  std::size_t n = 0;
+  // Kept for the run, each in a mapping of its own (core/mapped_allocator.h).
+  std::vector<SamplePoint, MappedAllocator<SamplePoint>> points;
+  std::vector<std::size_t, MappedAllocator<std::size_t>> placed;
+};
+TrialPoints fixed_trial_points(const Pattern& pattern, std::size_t n, std::size_t count);
+// moving_bar_squared_errors() on points drawn before: trials[i] judged on pixel first + i's.
+std::vector<double> moving_bar_squared_errors(const TrialPoints& points,
+                                              std::span<const BarTrial> trials, std::size_t first);
 
 }  // namespace shutter
