@@ -53,6 +53,7 @@ class CoveredTime {
         per_periods_(periods_ > 0 ? 1 / periods_ : 0) {}
 
   double operator()(double u) const { return bar_.period > 0 ? repeated(u) : one_bar(u); }
+  double per_period() const { return per_period_; }  // 0 for one bar
 
  private:
   double one_bar(double u) const {
@@ -125,14 +126,14 @@ double exact_value(const MovingBar& bar, const SliceDensity& density, double sta
   // calls nothing that comes back here.
   thread_local std::vector<double> kinks;
   kinks.assign({low, high, low + density.a, low + density.b});
-  const double w = bar.width, v = bar.speed, per_period = bar.period > 0 ? 1 / bar.period : 0;
+  const CoveredTime covered(bar, start);
+  const double w = bar.width, v = bar.speed;
   for (const double offset : {0.0, w, v, w + v}) {
-    add_kinks(bar, per_period, start + offset, low, high, kinks);
+    add_kinks(bar, covered.per_period(), start + offset, low, high, kinks);
   }
   for (double& k : kinks) k = std::clamp(k, low, high);
   std::sort(kinks.begin(), kinks.end());
   const double node = 0.5 / std::numbers::sqrt3;
-  const CoveredTime covered(bar, start);
   double exact = 0;
   for (std::size_t i = 0; i + 1 < kinks.size(); ++i) {
     const double from = kinks[i], to = kinks[i + 1];
