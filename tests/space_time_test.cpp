@@ -116,10 +116,8 @@ TEST(SpaceTime, EveryPatternIsUnbiasedUnderMotionShaping) {
       std::vector<SamplePoint> points(16);
       double sum = 0, squares = 0;
       for (int k = 0; k < trials; ++k) {
-        const PixelMotion motion = bar_motion(bars[k]);
-        const std::uint64_t key = pixel_key(8, 3, k, 1);
-        std::size_t placed = 0;
-        pattern->generate_moving_pixels({&key, 1}, motion, points, {&placed, 1});
+        const std::size_t placed =
+            moving_points(*pattern, pixel_key(8, 3, k, 1), bar_motion(bars[k]), points);
         const auto seen = static_cast<double>(points_seeing(bars[k], {points.data(), placed}));
         const double error = seen / static_cast<double>(placed) - bars[k].exact;
         sum += error;
