@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -49,6 +50,54 @@ double midpoint_grid_value(const BarTrial& trial) {
     seen += points_seeing(trial, row);
   }
   return static_cast<double>(seen) / (side * side * slabs);
+}
+
+// The area of the unit square where x·c + y·s ≤ level: the square clipped by that half-plane,
+// by the shoelace formula. A route to a bar's cover that shares nothing with the model's.
+double area_below(double c, double s, double level) {
+  const double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  std::vector<std::array<double, 2>> kept;
+  for (int i = 0; i < 4; ++i) {
+    const double* a = corners[i];
+    const double* b = corners[(i + 1) % 4];
+    const double fa = a[0] * c + a[1] * s - level, fb = b[0] * c + b[1] * s - level;
+    if (fa <= 0) kept.push_back({a[0], a[1]});
+    if (fa * fb < 0) {
+      const double t = fa / (fa - fb);
+      kept.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+    }
+  }
+  double twice = 0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const auto& a = kept[i];
+    const auto& b = kept[(i + 1) % kept.size()];
+    twice += a[0] * b[1] - b[0] * a[1];
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// The trial's value from the clipped square: what its bars cover at each of 16384 midpoint
+// instants, averaged. Within 1e-7 of the exact value for the bars below.
+double clipped_value(const BarTrial& trial) {
+  const MovingBar& bar = trial.bar;
+  const double c = trial.cos_angle, s = trial.sin_angle;
+  auto covered = [&](double near) {
+    // The normal coordinate spans at most [-√2, √2]: the bars that can meet the square.
+    const double p = bar.period;
+    const double first = p > 0 ? std::floor((-2 - near - bar.width) / p) : 0;
+    const double last = p > 0 ? std::ceil((2 - near) / p) : 0;
+    double area = 0;
+    for (double k = first; k <= last; ++k) {
+      const double edge = near + k * p;
+      area += area_below(c, s, edge + bar.width) - area_below(c, s, edge);
+    }
+    return area;
+  };
+  if (bar.speed == 0) return covered(trial.start);
+  constexpr int instants = 16384;
+  double sum = 0;
+  for (int i = 0; i < instants; ++i) sum += covered(trial.start + bar.speed * (i + 0.5) / instants);
+  return sum / instants;
 }
 
 // One pixel's points, moving as `motion` says, as the renderer asks for a packet's.
@@ -149,6 +198,33 @@ TEST(SpaceTime, RepeatedBarsIntegrateExactlyAtTheirAngles) {
       EXPECT_NEAR(trial.exact, midpoint_grid_value(trial), 2e-3) << bar.speed;
     }
     EXPECT_EQ(quadrants.size(), 4u) << bar.speed;
+  }
+}
+
+// Each trial's exact value, in closed form, is what the square clipped by its bars gives: one
+// bar and repeated ones, still, slow and fast, narrow and wide, passing many periods in the
+// shutter, at any angle and near an axis (where the normal coordinate's density is nearly a
+// box).
+TEST(SpaceTime, ExactValuesMatchTheSquareClippedByEachBar) {
+  const MovingBar bars[] = {{.speed = 0, .width = 0.3},
+                            {.speed = 0.7, .width = 2},
+                            {.speed = 30, .width = 8},
+                            {.speed = 64, .width = 0.05},
+                            {.speed = 0, .width = 0.2, .period = 0.5},
+                            {.speed = 0.9, .width = 0.4, .period = 1.1},
+                            {.speed = 20, .width = 3, .period = 7},
+                            {.speed = 8, .width = 0.02, .period = 0.05}};
+  for (const MovingBar& kind : bars) {
+    for (const double widest_angle : {std::numbers::pi / 2, std::numbers::pi / 128}) {
+      MovingBar bar = kind;
+      bar.angle_max = widest_angle;
+      for (std::uint64_t key = 1; key <= 4; ++key) {
+        const BarTrial trial = draw_bar(bar, key);
+        EXPECT_NEAR(trial.exact, clipped_value(trial), 1e-7)
+            << "speed " << bar.speed << " width " << bar.width << " period " << bar.period
+            << " angle within " << widest_angle << " key " << key;
+      }
+    }
   }
 }
 

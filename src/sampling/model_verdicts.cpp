@@ -198,6 +198,7 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) con
   // candidates still close.
   constexpr int round = 128;
   std::vector<std::vector<double>> errors(candidates_.size());
+  std::vector<double> totals(candidates_.size(), 0.0);  // each candidate's errors, summed in order
   std::vector<std::size_t> racing(candidates_.size());
   std::iota(racing.begin(), racing.end(), std::size_t{0});
   const std::vector<TrialPoints>& drawn = trial_points_.get(points).front();
@@ -209,13 +210,11 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) con
       const auto e = drawn[c].n == points
                          ? moving_bar_squared_errors(drawn[c], bars, judged)
                          : moving_bar_squared_errors(*candidates_[c], bars, points, judged);
+      for (const double squared : e) totals[c] += squared;
       errors[c].insert(errors[c].end(), e.begin(), e.end());
     }
     judged += count;
-    const auto total = [&](std::size_t c) {
-      return std::accumulate(errors[c].begin(), errors[c].end(), 0.0);
-    };
-    leader = *std::ranges::min_element(racing, {}, total);
+    leader = *std::ranges::min_element(racing, {}, [&](std::size_t c) { return totals[c]; });
     if (judged < 2 * round) continue;
     std::erase_if(racing, [&](std::size_t c) { return clearly_behind(errors[leader], errors[c]); });
   }

@@ -13,80 +13,75 @@ namespace shutter {
 
 namespace {
 
-// The density of u = x·c + y·s for (x, y) uniform in the unit square: a trapezoid over
-// [low, high], the convolution of two uniform densities of widths |c| and |s|.
-struct SliceDensity {
+// The distribution of u = x·c + y·s for (x, y) uniform in the unit square: its density is a
+// trapezoid over [low, high], the convolution of two uniform densities of widths |c| and |s|.
+// What a bar covers of the square is a difference of its distribution function G, and what a
+// moving bar covers on average over the shutter a difference of G's integral H; each in closed
+// form, piece by piece, so that neither loses digits when one width is near 0.
+struct SliceDistribution {
   double low, high;
-  double a, b;  // a ≤ b, the two widths
-  double operator()(double u) const {
-    const double t = u - low;
-    if (t <= 0 || t >= a + b) return 0;
-    if (a <= 0) return 1 / b;
-    if (t < a) return t / (a * b);
-    if (t <= b) return 1 / b;
-    return (a + b - t) / (a * b);
+  double a, b;  // a ≤ b, the two widths; b > 0
+  double cdf(double u) const {
+    const double q = u - low, r = high - u;
+    if (q <= 0) return 0;
+    if (r <= 0) return 1;
+    if (q < a) return q * q / (2 * a * b);
+    if (r < a) return 1 - r * r / (2 * a * b);
+    return (q - 0.5 * a) / b;
+  }
+  double cdf_integral(double u) const {  // from -∞
+    const double q = u - low, r = high - u;
+    if (q <= 0) return 0;
+    if (r <= 0) return q - 0.5 * (a + b);
+    if (q < a) return q * q * q / (6 * a * b);
+    if (r < a) return 0.5 * (a + b) - r + r * r * r / (6 * a * b);
+    return (a * a / 3 + q * (q - a)) / (2 * b);
   }
 };
 
-SliceDensity slice_density(double c, double s) {
+SliceDistribution slice_distribution(double c, double s) {
   return {.low = std::min(0.0, c) + std::min(0.0, s),
           .high = std::max(0.0, c) + std::max(0.0, s),
           .a = std::min(std::abs(c), std::abs(s)),
           .b = std::max(std::abs(c), std::abs(s))};
 }
 
-// For one point at u along the normal, the fraction of the shutter a bar starting at `start`
-// covers it. Made once per trial, so that what it divides by is divided by once.
-//   - One bar covers the point from when its far edge reaches it until its near edge leaves.
-//   - Bars repeating every period cover it while (u - start - speed·t) modulo the period is
-//     under the width, and the measure of {z in [0, x] : frac(z) < d} is
-//     floor(x)·d + min(frac(x), d), so whatever the speed, it is two evaluations of that.
-class CoveredTime {
- public:
-  CoveredTime(const MovingBar& bar, double start)
-      : bar_(bar),
-        start_(start),
-        per_speed_(bar.speed > 0 ? 1 / bar.speed : 0),
-        per_period_(bar.period > 0 ? 1 / bar.period : 0),
-        duty_(bar.width * per_period_),
-        periods_(bar.speed * per_period_),
-        per_periods_(periods_ > 0 ? 1 / periods_ : 0) {}
-
-  double operator()(double u) const { return bar_.period > 0 ? repeated(u) : one_bar(u); }
-  double per_period() const { return per_period_; }  // 0 for one bar
-
- private:
-  double one_bar(double u) const {
-    if (bar_.speed == 0) return u >= start_ && u <= start_ + bar_.width ? 1 : 0;
-    const double enter = (u - start_ - bar_.width) * per_speed_, leave = (u - start_) * per_speed_;
-    return std::max(0.0, std::min(1.0, leave) - std::max(0.0, enter));
+// f(x + width) − f(x) summed over the near edges x of the bars that can meet the square: the
+// one at `near`, or for repeated bars those every period from there whose far edge passes the
+// low side and whose near edge is before the high side. `past` is the index (from the bar at
+// `near`) of the first repeated bar at or past the high side, 0 for one bar.
+template <class F>
+double over_bars(const MovingBar& bar, const SliceDistribution& slice, double near, F f,
+                 double& past) {
+  const double w = bar.width, p = bar.period;
+  if (p <= 0) {
+    past = 0;
+    return f(near + w) - f(near);
   }
-  double repeated(double u) const {
-    const double z = (u - start_) * per_period_;
-    if (bar_.speed == 0) return z - std::floor(z) <= duty_ ? 1 : 0;
-    auto covered_below = [this](double x) {
-      const double whole = std::floor(x);
-      return whole * duty_ + std::min(x - whole, duty_);
-    };
-    return (covered_below(z) - covered_below(z - periods_)) * per_periods_;
+  past = std::ceil((slice.high - near) / p);
+  double sum = 0;
+  for (double k = std::ceil((slice.low - w - near) / p); k < past; ++k) {
+    const double x = near + k * p;
+    sum += f(x + w) - f(x);
   }
+  return sum;
+}
 
-  const MovingBar& bar_;
-  double start_, per_speed_, per_period_, duty_, periods_, per_periods_;
-};
-
-// Where along the normal, within [low, high], the covered time has a kink for the bar edge at
-// `edge` (its start, or past it by the width, the speed or both): there, or at every period
-// from there for repeated bars.
-void add_kinks(const MovingBar& bar, double per_period, double edge, double low, double high,
-               std::vector<double>& kinks) {
-  if (bar.period <= 0) {
-    kinks.push_back(edge);
-    return;
-  }
-  for (double k = std::ceil((low - edge) * per_period); edge + k * bar.period <= high; ++k) {
-    kinks.push_back(edge + k * bar.period);
-  }
+// The exact value of the trial's bar over the unit cube: the mean over the shutter of what it
+// covers of the square. A still bar covers a difference of G. One moving from s to s + v covers
+// on average (E(s + v) − E(s)) / v, E(σ) = H(σ + w) − H(σ) being the integral over σ of the
+// cover G(σ + w) − G(σ). Repeated bars sum their E, where each bar wholly past the high side
+// adds w: so the sum stops there and counts only the bars that cross it during the shutter,
+// and its cost does not grow with the speed. Bars repeating closer than their width cover all.
+double exact_value(const MovingBar& bar, const SliceDistribution& slice, double start) {
+  if (bar.period > 0 && bar.period <= bar.width) return 1;
+  const auto cover = [&](double u) { return slice.cdf(u); };
+  const auto cover_integral = [&](double u) { return slice.cdf_integral(u); };
+  double past_before = 0, past_after = 0;
+  if (bar.speed == 0) return over_bars(bar, slice, start, cover, past_before);
+  const double before = over_bars(bar, slice, start, cover_integral, past_before);
+  const double after = over_bars(bar, slice, start + bar.speed, cover_integral, past_after);
+  return (after - before - bar.width * (past_after - past_before)) / bar.speed;
 }
 
 // The angle of the bar's motion from `draw` in [0, 1): within [angle_min, angle_max] of an axis,
@@ -116,36 +111,6 @@ MovingBar own_bar(const MovingBar& bar, SplitMix64& rng) {
   return own;
 }
 
-// The exact value of the trial's bar over the unit cube, given the density of its normal's
-// coordinate.
-double exact_value(const MovingBar& bar, const SliceDensity& density, double start) {
-  const double low = density.low, high = density.high;
-  // Both factors are piecewise linear in u, so between their kinks the product is quadratic
-  // and two-point Gauss–Legendre integrates it exactly; its nodes lie inside each piece, so a
-  // still bar's jumps at the kinks do not matter. The kinks' scratch is the thread's: this
-  // calls nothing that comes back here.
-  thread_local std::vector<double> kinks;
-  kinks.assign({low, high, low + density.a, low + density.b});
-  const CoveredTime covered(bar, start);
-  const double w = bar.width, v = bar.speed;
-  for (const double offset : {0.0, w, v, w + v}) {
-    add_kinks(bar, covered.per_period(), start + offset, low, high, kinks);
-  }
-  for (double& k : kinks) k = std::clamp(k, low, high);
-  std::sort(kinks.begin(), kinks.end());
-  const double node = 0.5 / std::numbers::sqrt3;
-  double exact = 0;
-  for (std::size_t i = 0; i + 1 < kinks.size(); ++i) {
-    const double from = kinks[i], to = kinks[i + 1];
-    if (to <= from) continue;
-    const double mid = 0.5 * (from + to), length = to - from;
-    for (const double u : {mid - node * length, mid + node * length}) {
-      exact += 0.5 * length * covered(u) * density(u);
-    }
-  }
-  return exact;
-}
-
 }  // namespace
 
 BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
@@ -153,13 +118,13 @@ BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
   const double angle = draw_angle(bar, rng.next_double());
   const double c = std::cos(angle), s = std::sin(angle);
   const MovingBar own = own_bar(bar, rng);
-  const SliceDensity density = slice_density(c, s);
+  const SliceDistribution slice = slice_distribution(c, s);
   // Starts from which the bar meets the domain at some time in the shutter; a repeated bar's
   // start matters only up to its period.
-  const double first = density.low - own.width - own.speed, last = density.high;
+  const double first = slice.low - own.width - own.speed, last = slice.high;
   const double start =
       own.period > 0 ? own.period * rng.next_double() : first + (last - first) * rng.next_double();
-  return {own, c, s, start, exact_value(own, density, start)};
+  return {own, c, s, start, exact_value(own, slice, start)};
 }
 
 PixelMotion bar_motion(const BarTrial& trial) {
@@ -196,6 +161,7 @@ std::size_t points_seeing(const BarTrial& trial, std::span<const SamplePoint> po
 
 std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
   std::vector<BarTrial> drawn;
+  drawn.reserve(static_cast<std::size_t>(std::max(count, 0)));
   for (int k = first; k < first + count; ++k) {
     drawn.push_back(draw_bar(bar, pixel_key(2025, 1, k, 0)));
   }
