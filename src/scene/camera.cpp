@@ -48,21 +48,4 @@ double Camera::pixels_per_unit() const {
   return pixels_per_unit_;
 }
 
-std::optional<Vec3> Camera::on_plane(Point2 at, double time, const Vec3& point,
-                                     const Vec3& normal) const {
-  const Ray r = ray(at.x, at.y, time);
-  const double facing = dot(r.direction, normal);
-  if (std::abs(facing) < 1e-12) return std::nullopt;
-  const double along = dot(point - r.origin, normal) / facing;
-  if (along < 0) return std::nullopt;
-  return r.origin + r.direction * along;
-}
-
-std::optional<Point2> Camera::film_shift(const Vec3& p0, double t0, const Vec3& p1,
-                                         double t1) const {
-  if (!orthographic_ && (depth(p0, t0) <= 0 || depth(p1, t1) <= 0)) return std::nullopt;
-  const Point2 a = project(p0, t0), b = project(p1, t1);
-  return Point2{b.x - a.x, b.y - a.y};
-}
-
 }  // namespace shutter

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "core/point2.h"
@@ -32,10 +33,23 @@ class Camera {
 
   // Where the ray through film position `at` at `time` meets the plane through `point` with
   // normal `normal`; nullopt when it runs parallel to it or meets it behind the ray's start.
-  std::optional<Vec3> on_plane(Point2 at, double time, const Vec3& point, const Vec3& normal) const;
+  // Inline, with film_shift(): each packet's motion query asks several times per object.
+  std::optional<Vec3> on_plane(Point2 at, double time, const Vec3& point,
+                               const Vec3& normal) const {
+    const Ray r = ray(at.x, at.y, time);
+    const double facing = dot(r.direction, normal);
+    if (std::abs(facing) < 1e-12) return std::nullopt;
+    const double along = dot(point - r.origin, normal) / facing;
+    if (along < 0) return std::nullopt;
+    return r.origin + r.direction * along;
+  }
   // How far, in pixels, a world point moving from p0 at t0 to p1 at t1 shifts on the film;
   // nullopt for a pinhole camera when either end lies behind the pinhole.
-  std::optional<Point2> film_shift(const Vec3& p0, double t0, const Vec3& p1, double t1) const;
+  std::optional<Point2> film_shift(const Vec3& p0, double t0, const Vec3& p1, double t1) const {
+    if (!orthographic_ && (depth(p0, t0) <= 0 || depth(p1, t1) <= 0)) return std::nullopt;
+    const Point2 a = project(p0, t0), b = project(p1, t1);
+    return Point2{b.x - a.x, b.y - a.y};
+  }
 
   // When the sensor starts exposing film position (x, y): frame intervals after the first
   // line does, 0 everywhere for a global shutter. Inline and affine, like ray(): every sample
