@@ -1,14 +1,20 @@
 // Points per second of every pattern in 3D at n = 16, 64 and 256, as the renderer calls them
 // (one pixel key after another). Best candidate and Poisson disk are also measured designing a
-// set from scratch, which the renderer does once per size and then reuses.
+// set from scratch, which the renderer does once per size and then reuses. Beside the points,
+// what else a render shaped to motion pays for them: a new model cell's verdict, and each
+// packet's motion query.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/hash.h"
+#include "filter/shutter.h"
+#include "objects/scene_loader.h"
+#include "render/pixel_motion_field.h"
 #include "sampling/pattern_factory.h"
 #include "sampling/point_set_designs.h"
 
@@ -75,6 +81,24 @@ void model_cell(benchmark::State& state, const PixelMotion& motion) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The motion of every 4x4 packet of a 640x360 frame (render/pixel_motion_field.h), as the
+// renderer asks once per packet under a box filter: frame 10 of a scene in scenes/, 360°
+// shutter. Packets per second.
+void motion_field(benchmark::State& state, const std::string& scene_name) {
+  const Scene scene =
+      load_scene(std::filesystem::path(SHUTTER_SCENES_DIR) / (scene_name + ".toml"));
+  constexpr int width = 640, height = 360, side = 4;
+  const Camera film(scene.camera, width, height);
+  const PixelMotionField field(
+      scene, film, Shutter::from_angle(360).interval_of(10, scene.frame_duration()), 0.5);
+  for (auto _ : state) {
+    for (int y = 0; y < height; y += side) {
+      for (int x = 0; x < width; x += side) benchmark::DoNotOptimize(field.at(x, y, side));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * (width / side) * (height / side));
+}
+
 void design_best_candidate(benchmark::State& state) {
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -133,6 +157,11 @@ const bool registered = [] {
         ->Arg(4)
         ->Arg(16)
         ->Arg(64)
+        ->Unit(benchmark::kMicrosecond);
+  }
+  for (const char* scene : {"wagon_wheel", "slow_wheel", "picket_fence", "checkerboard"}) {
+    benchmark::RegisterBenchmark(("motion_field/" + std::string(scene)).c_str(), motion_field,
+                                 scene)
         ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("design/best-candidate", design_best_candidate)
