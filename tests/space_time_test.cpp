@@ -202,11 +202,15 @@ TEST(SpaceTime, RepeatedBarsIntegrateExactlyAtTheirAngles) {
 }
 
 // Each trial's exact value, in closed form, is what the square clipped by its bars gives: one
-// bar and repeated ones, still, slow and fast, narrow and wide, passing many periods in the
-// shutter, at any angle and near an axis (where the normal coordinate's density is nearly a
-// box).
+// bar and repeated ones, still, barely moving (where a difference quotient would lose every
+// digit), slow and fast, narrow and wide, passing many periods in the shutter, at any angle
+// and near an axis (where the normal coordinate's density is nearly a box).
 TEST(SpaceTime, ExactValuesMatchTheSquareClippedByEachBar) {
   const MovingBar bars[] = {{.speed = 0, .width = 0.3},
+                            {.speed = 1e-300, .width = 0.3},
+                            {.speed = 1e-9, .width = 2},
+                            {.speed = 1e-4, .width = 64},
+                            {.speed = 1e-9, .width = 0.2, .period = 0.5},
                             {.speed = 0.7, .width = 2},
                             {.speed = 30, .width = 8},
                             {.speed = 64, .width = 0.05},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -67,6 +68,16 @@ double over_bars(const MovingBar& bar, const SliceDistribution& slice, double ne
   return sum;
 }
 
+// Whether the bar moves so little that it counts as still: the difference quotient below
+// rounds E, which grows with the bar's reach from the square (once per bar that can meet it),
+// to about eps·E, and divides that by v; standing still is off by at most v·√2 (v times the
+// density's peak), the smaller below about sqrt(eps·E).
+bool barely_moving(const MovingBar& bar, double start) {
+  const double bars = bar.period > 0 ? 2 + (2 * std::numbers::sqrt2 + bar.width) / bar.period : 1;
+  const double reach = bar.width + bar.speed + std::abs(start) + 3;
+  return bar.speed * bar.speed < 8 * std::numeric_limits<double>::epsilon() * reach * bars;
+}
+
 // The exact value of the trial's bar over the unit cube: the mean over the shutter of what it
 // covers of the square. A still bar covers a difference of G. One moving from s to s + v covers
 // on average (E(s + v) − E(s)) / v, E(σ) = H(σ + w) − H(σ) being the integral over σ of the
@@ -78,7 +89,9 @@ double exact_value(const MovingBar& bar, const SliceDistribution& slice, double 
   const auto cover = [&](double u) { return slice.cdf(u); };
   const auto cover_integral = [&](double u) { return slice.cdf_integral(u); };
   double past_before = 0, past_after = 0;
-  if (bar.speed == 0) return over_bars(bar, slice, start, cover, past_before);
+  if (bar.speed == 0 || barely_moving(bar, start)) {
+    return over_bars(bar, slice, start, cover, past_before);
+  }
   const double before = over_bars(bar, slice, start, cover_integral, past_before);
   const double after = over_bars(bar, slice, start + bar.speed, cover_integral, past_after);
   return (after - before - bar.width * (past_after - past_before)) / bar.speed;
