@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -17,6 +16,7 @@
 #include "objects/fence.h"
 #include "objects/scene_loader.h"
 #include "objects/wheel.h"
+#include "render/exact_area.h"
 #include "render/exact_renderer.h"
 #include "render/frame_renderer.h"
 #include "render/pixel_motion_field.h"
@@ -52,28 +52,21 @@ double midpoint_grid_value(const BarTrial& trial) {
   return static_cast<double>(seen) / (side * side * slabs);
 }
 
-// The area of the unit square where x·c + y·s ≤ level: the square clipped by that half-plane,
-// by the shoelace formula. A route to a bar's cover that shares nothing with the model's.
+// The area of the unit square where x·c + y·s ≤ level: that half-plane, as a quadrilateral
+// reaching far past the square, clipped by it (render/exact_area.h). A route to a bar's cover
+// that shares nothing with the model's.
 double area_below(double c, double s, double level) {
-  const double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  std::vector<std::array<double, 2>> kept;
-  for (int i = 0; i < 4; ++i) {
-    const double* a = corners[i];
-    const double* b = corners[(i + 1) % 4];
-    const double fa = a[0] * c + a[1] * s - level, fb = b[0] * c + b[1] * s - level;
-    if (fa <= 0) kept.push_back({a[0], a[1]});
-    if (fa * fb < 0) {
-      const double t = fa / (fa - fb);
-      kept.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
-    }
-  }
-  double twice = 0;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const auto& a = kept[i];
-    const auto& b = kept[(i + 1) % kept.size()];
-    twice += a[0] * b[1] - b[0] * a[1];
-  }
-  return 0.5 * std::abs(twice);
+  // The square lies within √2 of the origin: along the line, and back from it to past the
+  // square's far side, as far as that is.
+  constexpr double far = 10;
+  const double depth = std::max(level, 0.0) + far;
+  const Point2 on_line{level * c, level * s}, along{-s * far, c * far},
+      back{-c * depth, -s * depth};
+  const Point2 half_plane[] = {{on_line.x + along.x, on_line.y + along.y},
+                               {on_line.x - along.x, on_line.y - along.y},
+                               {on_line.x - along.x + back.x, on_line.y - along.y + back.y},
+                               {on_line.x + along.x + back.x, on_line.y + along.y + back.y}};
+  return convex_polygon_box_area(half_plane, {.x0 = 0, .y0 = 0, .x1 = 1, .y1 = 1});
 }
 
 // The trial's value from the clipped square: what its bars cover at each of 16384 midpoint

@@ -1,7 +1,6 @@
 #include "sampling/moving_bar.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
