@@ -4,8 +4,12 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <numeric>
+#include <span>
+
+#include "core/mapped_allocator.h"
 
 namespace shutter {
 
@@ -123,6 +127,23 @@ MovingBar ModelCell::bar() const {
   return bar;
 }
 
+// The draws of every trial of the cells of one heading band that repeat or do not: the same in
+// all of them (TrialDraw), so drawn once a run. Each kind is kept in a mapping of its own
+// (core/mapped_allocator.h).
+std::span<const TrialDraw> shared_draws(const ModelCell& cell) {
+  struct Kind {
+    std::once_flag drawn;
+    std::vector<TrialDraw, MappedAllocator<TrialDraw>> draws;
+  };
+  static std::array<Kind, 2 * (bands + 1)> kinds;
+  Kind& kind = kinds[2 * cell.heading + (cell.period != none ? 1 : 0)];
+  std::call_once(kind.drawn, [&] {
+    const auto draws = draw_trials(cell.bar(), ModelVerdicts::model_trials);
+    kind.draws.assign(draws.begin(), draws.end());
+  });
+  return kind.draws;
+}
+
 // The model's points for n: n itself, at most 4096 (beyond, the decision at 4096).
 std::size_t model_points(std::size_t n) {
   return std::min<std::size_t>(n, 4096);
@@ -184,14 +205,15 @@ std::size_t ModelVerdicts::best(std::size_t n, const PixelMotion& motion) const 
     winner = it->second;
   } else {
     // Two threads asking at once both measure, on the same fixed trials, and find the same.
-    winner = measure(points, cell.bar());
+    winner = measure(points, cell.bar(), shared_draws(cell));
     verdicts_.emplace(key, winner);
   }
   last = {id_, key, winner};
   return winner;
 }
 
-std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) const {
+std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar,
+                                   std::span<const TrialDraw> draws) const {
   // A race: the trials come in rounds, and from the second round on a candidate three standard
   // errors behind the leader is out. It ends when one is left or at the last trial, with the
   // leader of those left: a clear cell costs two rounds, and each round after judges only the
@@ -205,7 +227,8 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar) con
   std::size_t leader = 0;
   for (int judged = 0; judged < model_trials && racing.size() > 1;) {
     const int count = std::min(round, model_trials - judged);
-    const auto bars = draw_bars(bar, count, judged);
+    std::vector<BarTrial> bars;
+    for (int k = judged; k < judged + count; ++k) bars.push_back(draw_bar(bar, draws[k]));
     for (const std::size_t c : racing) {
       const auto e = drawn[c].n == points
                          ? moving_bar_squared_errors(drawn[c], bars, judged)

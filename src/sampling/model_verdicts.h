@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sampling/moving_bar.h"
@@ -35,7 +36,8 @@ class ModelVerdicts {
   static constexpr int model_trials = 512;
 
  private:
-  std::size_t measure(std::size_t n, const MovingBar& bar) const;
+  // On the bar's trials, from their draws (TrialDraw).
+  std::size_t measure(std::size_t n, const MovingBar& bar, std::span<const TrialDraw> draws) const;
   static std::uint64_t next_id();
 
   std::vector<const Pattern*> candidates_;

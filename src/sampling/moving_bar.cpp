@@ -107,36 +107,50 @@ double draw_angle(const MovingBar& bar, double draw) {
 }
 
 // The trial's own bar: the bar itself, or one drawn within its spreads.
-MovingBar own_bar(const MovingBar& bar, SplitMix64& rng) {
+MovingBar own_bar(const MovingBar& bar, const TrialDraw& draw) {
   MovingBar own{.speed = bar.speed, .width = bar.width, .period = bar.period};
   if (bar.size_spread == 0 && bar.speed_spread == 0) return own;
-  auto within = [&](double v, double spread) {
-    return v * std::exp2(spread * (rng.next_double() - 0.5));
-  };
-  own.width = within(bar.width, bar.size_spread);
+  own.width = bar.width * draw.width_scale;
   if (bar.period > 0) {
-    own.period = own.width * within(bar.period / bar.width, bar.size_spread);
-    own.speed = own.period * within(bar.speed / bar.period, bar.speed_spread);
+    own.period = own.width * (bar.period / bar.width * draw.shape_scale);
+    own.speed = own.period * (bar.speed / bar.period * draw.speed_scale);
   } else {
-    own.speed = within(bar.speed, bar.speed_spread);
+    own.speed = bar.speed * draw.speed_scale;
   }
   return own;
 }
 
 }  // namespace
 
-BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
+TrialDraw draw_trial(const MovingBar& bar, std::uint64_t key) {
   SplitMix64 rng(key, 0xba7);
   const double angle = draw_angle(bar, rng.next_double());
-  const double c = std::cos(angle), s = std::sin(angle);
-  const MovingBar own = own_bar(bar, rng);
+  TrialDraw draw{.cos_angle = std::cos(angle), .sin_angle = std::sin(angle)};
+  if (bar.size_spread != 0 || bar.speed_spread != 0) {
+    auto scale = [&](double spread) { return std::exp2(spread * (rng.next_double() - 0.5)); };
+    draw.width_scale = scale(bar.size_spread);
+    // A repeated bar scales its period's ratio to its width; one bar draws no such ratio.
+    if (bar.period > 0) draw.shape_scale = scale(bar.size_spread);
+    draw.speed_scale = scale(bar.speed_spread);
+  }
+  draw.start = rng.next_double();
+  return draw;
+}
+
+BarTrial draw_bar(const MovingBar& bar, const TrialDraw& draw) {
+  const double c = draw.cos_angle, s = draw.sin_angle;
+  const MovingBar own = own_bar(bar, draw);
   const SliceDistribution slice = slice_distribution(c, s);
   // Starts from which the bar meets the domain at some time in the shutter; a repeated bar's
   // start matters only up to its period.
   const double first = slice.low - own.width - own.speed, last = slice.high;
   const double start =
-      own.period > 0 ? own.period * rng.next_double() : first + (last - first) * rng.next_double();
+      own.period > 0 ? own.period * draw.start : first + (last - first) * draw.start;
   return {own, c, s, start, exact_value(own, slice, start)};
+}
+
+BarTrial draw_bar(const MovingBar& bar, std::uint64_t key) {
+  return draw_bar(bar, draw_trial(bar, key));
 }
 
 PixelMotion bar_motion(const BarTrial& trial) {
@@ -171,12 +185,18 @@ std::size_t points_seeing(const BarTrial& trial, std::span<const SamplePoint> po
   return seen;
 }
 
-std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
-  std::vector<BarTrial> drawn;
+std::vector<TrialDraw> draw_trials(const MovingBar& bar, int count, int first) {
+  std::vector<TrialDraw> drawn;
   drawn.reserve(static_cast<std::size_t>(std::max(count, 0)));
   for (int k = first; k < first + count; ++k) {
-    drawn.push_back(draw_bar(bar, pixel_key(2025, 1, k, 0)));
+    drawn.push_back(draw_trial(bar, pixel_key(2025, 1, k, 0)));
   }
+  return drawn;
+}
+
+std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
+  std::vector<BarTrial> drawn;
+  for (const TrialDraw& draw : draw_trials(bar, count, first)) drawn.push_back(draw_bar(bar, draw));
   return drawn;
 }
 

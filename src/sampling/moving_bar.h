@@ -39,6 +39,20 @@ struct BarTrial {
   double exact;
 };
 BarTrial draw_bar(const MovingBar& bar, std::uint64_t key);
+
+// What a trial draws from its key, before its bar's sizes and speed scale it: the same for every
+// bar with the same angle range and spreads that repeats or does not, so that a judge of many
+// such bars can draw it once.
+struct TrialDraw {
+  double cos_angle, sin_angle;
+  // The factors that make the trial's own bar: 2^(spread·(u − ½)), 1 without spreads.
+  double width_scale = 1, shape_scale = 1, speed_scale = 1;
+  double start;  // in [0, 1): where in its range the bar starts
+};
+TrialDraw draw_trial(const MovingBar& bar, std::uint64_t key);
+BarTrial draw_bar(const MovingBar& bar, const TrialDraw& draw);
+// The draws of trials `first` to first + count - 1 of the fixed sequence every judgement uses.
+std::vector<TrialDraw> draw_trials(const MovingBar& bar, int count, int first = 0);
 // How the bar moves, as the renderer would tell a pattern (Pattern::generate_moving_pixels).
 PixelMotion bar_motion(const BarTrial& trial);
 // How many of the samples see the trial's bar.
