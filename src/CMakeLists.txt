@@ -27,6 +27,12 @@ endif()
 
 shutter_module(core)
 shutter_module(sampling DEPENDS shutter_core TBB::tbb)
+# The moving-bar model's judging loop runs in vector lanes (core/vector_clones.h): unfused, so
+# that every clone gives the same bits (GCC fuses a·b + c in C++ by default wherever the target
+# has FMA), and with floating-point operations that may not trap, without which GCC vectorises
+# neither its comparisons nor its floor. Neither option changes a value.
+set_source_files_properties(sampling/trial_points.cpp PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=off;-fno-trapping-math")
 shutter_module(filter DEPENDS shutter_core)
 shutter_module(scene DEPENDS shutter_core shutter_toml)
 shutter_module(render DEPENDS shutter_sampling shutter_filter shutter_scene embree TBB::tbb)

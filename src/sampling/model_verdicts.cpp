@@ -229,9 +229,10 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar,
     const int count = std::min(round, model_trials - judged);
     std::vector<BarTrial> bars;
     for (int k = judged; k < judged + count; ++k) bars.push_back(draw_bar(bar, draws[k]));
+    const BarColumns columns(bars);
     for (const std::size_t c : racing) {
       const auto e = drawn[c].n == points
-                         ? moving_bar_squared_errors(drawn[c], bars, judged)
+                         ? moving_bar_squared_errors(drawn[c], columns, judged)
                          : moving_bar_squared_errors(*candidates_[c], bars, points, judged);
       for (const double squared : e) totals[c] += squared;
       errors[c].insert(errors[c].end(), e.begin(), e.end());

@@ -11,6 +11,7 @@
 #include "sampling/pattern.h"
 #include "sampling/pixel_motion.h"
 #include "sampling/precomputed_sets.h"
+#include "sampling/trial_points.h"
 
 namespace shutter {
 

@@ -207,23 +207,14 @@ std::uint64_t trial_key(std::size_t k, std::size_t n) {
   return pixel_key(2024, 1, static_cast<int>(k), static_cast<int>(n));
 }
 
-// The points of `count` pixels from `first` of a pattern that does not follow the motion, as a
-// packet's pixels come.
-void generate_fixed(const Pattern& pattern, std::size_t n, std::size_t first, std::size_t count,
-                    std::span<SamplePoint> out, std::span<std::size_t> placed) {
+}  // namespace
+
+void fixed_pixel_points(const Pattern& pattern, std::size_t n, std::size_t first, std::size_t count,
+                        std::span<SamplePoint> out, std::span<std::size_t> placed) {
   std::vector<std::uint64_t> keys(count);
   for (std::size_t k = 0; k < count; ++k) keys[k] = trial_key(first + k, n);
   pattern.generate_pixels(keys, out.first(count * n), placed.first(count));
 }
-
-double squared_error(const BarTrial& trial, std::span<const SamplePoint> points) {
-  const auto placed = static_cast<double>(points.size());
-  const double error =
-      static_cast<double>(points_seeing(trial, points)) / (placed > 0 ? placed : 1) - trial.exact;
-  return error * error;
-}
-
-}  // namespace
 
 std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
                                               std::span<const BarTrial> trials, std::size_t n,
@@ -243,33 +234,16 @@ std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
   for (std::size_t from = 0; from < trials.size(); from += batch) {
     const std::size_t count = std::min(batch, trials.size() - from);
     if (fixed) {
-      generate_fixed(pattern, n, first + from, count, points, placed);
+      fixed_pixel_points(pattern, n, first + from, count, points, placed);
     } else {
       const std::uint64_t key = trial_key(first + from, n);
       pattern.generate_moving_pixels({&key, 1}, bar_motion(trials[from]), points, placed);
     }
     for (std::size_t k = 0; k < count; ++k) {
-      squared.push_back(squared_error(trials[from + k], {points.data() + k * n, placed[k]}));
+      const auto seen = points_seeing(trials[from + k], {points.data() + k * n, placed[k]});
+      squared.push_back(
+          squared_error(static_cast<double>(seen), placed[k], trials[from + k].exact));
     }
-  }
-  return squared;
-}
-
-TrialPoints fixed_trial_points(const Pattern& pattern, std::size_t n, std::size_t count) {
-  TrialPoints drawn{.n = n,
-                    .points = decltype(TrialPoints::points)(count * n),
-                    .placed = decltype(TrialPoints::placed)(count)};
-  generate_fixed(pattern, n, 0, count, drawn.points, drawn.placed);
-  return drawn;
-}
-
-std::vector<double> moving_bar_squared_errors(const TrialPoints& points,
-                                              std::span<const BarTrial> trials, std::size_t first) {
-  std::vector<double> squared(trials.size());
-  for (std::size_t k = 0; k < trials.size(); ++k) {
-    const std::size_t pixel = first + k;
-    squared[k] =
-        squared_error(trials[k], {points.points.data() + pixel * points.n, points.placed[pixel]});
   }
   return squared;
 }

@@ -6,7 +6,6 @@
 #include <span>
 #include <vector>
 
-#include "core/mapped_allocator.h"
 #include "sampling/pattern.h"
 
 namespace shutter {
@@ -71,19 +70,16 @@ std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
                                               std::span<const BarTrial> trials, std::size_t n,
                                               std::size_t first = 0);
 
-// The points of the first `count` pixels of that fixed sequence, n to a pixel, from a pattern
-// whose points do not follow the motion (!PatternTraits::follows_motion): the same for every
-// bar, so that a judge of many bars can draw them once. Pixel k's are points[k·n, k·n +
-// placed[k]).
-struct TrialPoints {
-  std::size_t n = 0;
-  // Kept for the run, each in a mapping of its own (core/mapped_allocator.h).
-  std::vector<SamplePoint, MappedAllocator<SamplePoint>> points;
-  std::vector<std::size_t, MappedAllocator<std::size_t>> placed;
-};
-TrialPoints fixed_trial_points(const Pattern& pattern, std::size_t n, std::size_t count);
-// moving_bar_squared_errors() on points drawn before: trials[i] judged on pixel first + i's.
-std::vector<double> moving_bar_squared_errors(const TrialPoints& points,
-                                              std::span<const BarTrial> trials, std::size_t first);
+// The points of pixels `first` to first + count - 1 of the fixed sequence each judgement draws
+// its points for, n to a pixel, from a pattern whose points do not follow the motion
+// (!PatternTraits::follows_motion), as a packet's pixels come (Pattern::generate_pixels).
+void fixed_pixel_points(const Pattern& pattern, std::size_t n, std::size_t first, std::size_t count,
+                        std::span<SamplePoint> out, std::span<std::size_t> placed);
+
+// A trial's squared error, from how many of the points its pixel placed see the bar.
+inline double squared_error(double seen, std::size_t placed, double exact) {
+  const double error = seen / static_cast<double>(placed > 0 ? placed : 1) - exact;
+  return error * error;
+}
 
 }  // namespace shutter
