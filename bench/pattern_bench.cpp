@@ -153,10 +153,13 @@ const bool registered = [] {
                            .bar_width = 0.25,
                            .bar_period = 1};
   for (const auto& [name, motion] : {std::pair{"spoke", spoke}, std::pair{"picket", picket}}) {
+    // Each iteration's untimed pattern and trial points cost many times its cell: a tenth of a
+    // second of cells keeps the run to about a minute.
     benchmark::RegisterBenchmark(("model_cell/" + std::string(name)).c_str(), model_cell, motion)
         ->Arg(4)
         ->Arg(16)
         ->Arg(64)
+        ->MinTime(0.1)
         ->Unit(benchmark::kMicrosecond);
   }
   for (const char* scene : {"wagon_wheel", "slow_wheel", "picket_fence", "checkerboard"}) {
