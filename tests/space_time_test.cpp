@@ -496,6 +496,32 @@ TEST(SpaceTime, PixelMotionFollowsTheWheel) {
   EXPECT_TRUE(field.at(5, 5, 4).still());
 }
 
+// Under an orthographic camera, still or moving, the wheel is in a block's motion exactly where
+// its disc comes within the block's reach on the film at the shutter's opening: just inside
+// that, in every direction, it is there, and just outside it is not.
+TEST(SpaceTime, TheWheelsMotionEndsAtItsRimGrownByTheReach) {
+  const Scene scene = testing::wheel_scene(2.5, 640, 360);
+  const Wheel& w = scene.object<Wheel>(0);
+  for (const Vec3 velocity : {Vec3{0, 0, 0}, Vec3{0.3, -0.2, 0}}) {
+    CameraDesc desc = scene.camera;
+    desc.velocity = velocity;
+    const Camera film(desc, 640, 360);
+    const double open = 0.4, close = open + 1.0 / 24, reach = 2.5;
+    const Point2 centre = film.project({w.center_x, w.center_y, 0}, open);
+    const double edge = w.radius * film.pixels_per_unit() + reach;
+    for (int k = 0; k < 16; ++k) {
+      const double angle = 2 * std::numbers::pi * (k + 0.3) / 16;
+      auto at = [&](double distance) {
+        return Point2{centre.x + distance * std::cos(angle), centre.y + distance * std::sin(angle)};
+      };
+      EXPECT_TRUE(w.film_motion(film, at(edge - 1e-3), reach, open, close, scene.duration()))
+          << "direction " << k;
+      EXPECT_FALSE(w.film_motion(film, at(edge + 1e-3), reach, open, close, scene.duration()))
+          << "direction " << k;
+    }
+  }
+}
+
 // `--spp N` alone samples the way the bench finds best: auto, shaped to motion.
 TEST(SpaceTime, TheCommandsDefaultToAutoShapedToMotion) {
   const testing::TempDir dir;

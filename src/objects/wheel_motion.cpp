@@ -10,6 +10,16 @@ namespace shutter {
 
 std::optional<FilmMotion> Wheel::film_motion(const Camera& film, Point2 at, double reach,
                                              double open, double close, double duration) const {
+  // An orthographic film scales the wheel's plane alike in every direction, so the test below
+  // that no part of it is within reach is the film distance from its centre against its radius
+  // in pixels and the reach: asked first, with a margin far beyond both tests' rounding, it
+  // spares most of a frame's packets the ray and the projections.
+  if (film.orthographic()) {
+    const Point2 centre = film.project({center_x, center_y, 0}, open);
+    const double dx = at.x - centre.x, dy = at.y - centre.y;
+    const double beyond = radius * film.pixels_per_unit() + reach;
+    if (dx * dx + dy * dy > beyond * beyond * (1 + 1e-9)) return std::nullopt;
+  }
   const auto p = film.on_plane(at, open, {center_x, center_y, 0}, {0, 0, 1});
   if (!p) return std::nullopt;
   const double dx = p->x - center_x, dy = p->y - center_y, rho = length(Point2{dx, dy});

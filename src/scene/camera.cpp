@@ -44,8 +44,4 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   }
 }
 
-double Camera::pixels_per_unit() const {
-  return pixels_per_unit_;
-}
-
 }  // namespace shutter

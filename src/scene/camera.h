@@ -70,7 +70,7 @@ class Camera {
   // Orthographic rays start at this z, in front of whatever lies below it.
   static constexpr double orthographic_start_z = 1e4;
   // Orthographic cameras: pixels per world unit.
-  double pixels_per_unit() const;
+  double pixels_per_unit() const { return pixels_per_unit_; }
   // Pinhole cameras: how far p lies in front of the pinhole, along the view axis, at `time`.
   // Inline, with project(): the exact integrator calls them in its innermost loop.
   double depth(const Vec3& p, double time) const {
