@@ -227,8 +227,8 @@ std::size_t ModelVerdicts::measure(std::size_t points, const MovingBar& bar,
   std::size_t leader = 0;
   for (int judged = 0; judged < model_trials && racing.size() > 1;) {
     const int count = std::min(round, model_trials - judged);
-    std::vector<BarTrial> bars;
-    for (int k = judged; k < judged + count; ++k) bars.push_back(draw_bar(bar, draws[k]));
+    const auto bars = draw_bars(
+        bar, draws.subspan(static_cast<std::size_t>(judged), static_cast<std::size_t>(count)));
     const BarColumns columns(bars);
     for (const std::size_t c : racing) {
       const auto e = drawn[c].n == points

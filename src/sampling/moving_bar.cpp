@@ -194,10 +194,15 @@ std::vector<TrialDraw> draw_trials(const MovingBar& bar, int count, int first) {
   return drawn;
 }
 
-std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
+std::vector<BarTrial> draw_bars(const MovingBar& bar, std::span<const TrialDraw> draws) {
   std::vector<BarTrial> drawn;
-  for (const TrialDraw& draw : draw_trials(bar, count, first)) drawn.push_back(draw_bar(bar, draw));
+  drawn.reserve(draws.size());
+  for (const TrialDraw& draw : draws) drawn.push_back(draw_bar(bar, draw));
   return drawn;
+}
+
+std::vector<BarTrial> draw_bars(const MovingBar& bar, int count, int first) {
+  return draw_bars(bar, draw_trials(bar, count, first));
 }
 
 namespace {
@@ -242,7 +247,7 @@ std::vector<double> moving_bar_squared_errors(const Pattern& pattern,
     for (std::size_t k = 0; k < count; ++k) {
       const auto seen = points_seeing(trials[from + k], {points.data() + k * n, placed[k]});
       squared.push_back(
-          squared_error(static_cast<double>(seen), placed[k], trials[from + k].exact));
+          trial_squared_error(static_cast<double>(seen), placed[k], trials[from + k].exact));
     }
   }
   return squared;

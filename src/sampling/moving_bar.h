@@ -52,6 +52,8 @@ TrialDraw draw_trial(const MovingBar& bar, std::uint64_t key);
 BarTrial draw_bar(const MovingBar& bar, const TrialDraw& draw);
 // The draws of trials `first` to first + count - 1 of the fixed sequence every judgement uses.
 std::vector<TrialDraw> draw_trials(const MovingBar& bar, int count, int first = 0);
+// The bar's trials from draws made before.
+std::vector<BarTrial> draw_bars(const MovingBar& bar, std::span<const TrialDraw> draws);
 // How the bar moves, as the renderer would tell a pattern (Pattern::generate_moving_pixels).
 PixelMotion bar_motion(const BarTrial& trial);
 // How many of the samples see the trial's bar.
@@ -77,7 +79,7 @@ void fixed_pixel_points(const Pattern& pattern, std::size_t n, std::size_t first
                         std::span<SamplePoint> out, std::span<std::size_t> placed);
 
 // A trial's squared error, from how many of the points its pixel placed see the bar.
-inline double squared_error(double seen, std::size_t placed, double exact) {
+inline double trial_squared_error(double seen, std::size_t placed, double exact) {
   const double error = seen / static_cast<double>(placed > 0 ? placed : 1) - exact;
   return error * error;
 }

@@ -81,7 +81,7 @@ std::vector<double> moving_bar_squared_errors(const TrialPoints& points, const B
   }
   const double* exact = bars[BarColumns::exact];
   for (std::size_t k = 0; k < bars.size(); ++k) {
-    seen[k] = squared_error(seen[k], points.placed[first + k], exact[k]);
+    seen[k] = trial_squared_error(seen[k], points.placed[first + k], exact[k]);
   }
   return seen;
 }
