@@ -76,5 +76,37 @@ TEST(SlabShuffles, ChoicesRarelyRepeatAnOrder) {
   EXPECT_GE(seen.size(), 985u);
 }
 
+// strata_each() gives every pixel what strata() gives it alone, on the inline path (all n
+// values, n < 6) and off it: short pixels, orders from six on, more pixels than one call of the
+// inline path takes, and choices whose fields field_below() rejects. Their fields are 0, which
+// it rejects for bounds that do not divide 2^21 (3, 5, 6 and 120 of these), so that their
+// values come from the rng.
+TEST(SlabShuffles, PixelsAtOnceGetWhatEachGetsAlone) {
+  const SlabShuffles shuffles;
+  constexpr std::size_t pixels = 70;
+  for (std::size_t n = 1; n <= 9; ++n) {
+    std::vector<std::uint64_t> draws(pixels * (n + 1));
+    SplitMix64 fill(n);
+    fill.fill(draws);
+    std::vector<std::size_t> placed(pixels, n);
+    placed[5] = n - 1;
+    placed[66] = 0;
+    for (std::size_t p : {3u, 40u, 69u}) {  // fields 0, 1 and 2 in turn
+      draws[p * (n + 1) + n] &= ~(std::uint64_t{0x1fffff} << (1 + 21 * (p % 3)));
+    }
+    const auto rng_of = [](std::size_t p) { return SplitMix64(p * 7 + 1); };
+    std::vector<double> together(pixels * n, -1.0), alone(pixels * n, -1.0);
+    shuffles.strata_each(draws.data(), placed, n, rng_of, together.data(), 1);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const std::uint64_t* own = draws.data() + p * (n + 1);
+      SplitMix64 rng = rng_of(p);
+      shuffles.strata(own[placed[p]], {own, placed[p]}, 0, rng, alone.data() + p * n, 1);
+      for (std::size_t i = 0; i < placed[p]; ++i) {
+        ASSERT_EQ(together[p * n + i], alone[p * n + i]) << "n " << n << " pixel " << p;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace shutter

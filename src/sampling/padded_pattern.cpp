@@ -30,14 +30,14 @@ void PaddedPattern::generate_pixels(std::span<const std::uint64_t> keys, std::sp
   thread_local std::vector<std::uint64_t> draws;  // no allocation per packet
   draws.resize(keys.size() * (n + 1));
   SplitMix64::fill_each(keys, n + 1, draws.data(), time_stream);
-  for (std::size_t p = 0; p < keys.size(); ++p) {
-    const std::size_t m = placed[p];
-    const std::uint64_t* own = draws.data() + p * (n + 1);
-    SplitMix64 rng(keys[p], time_stream);
-    rng.discard(m + 1);
-    shuffles_.strata(own[m], {own, m}, 0, rng, &(out.data() + p * n)->t,
-                     sizeof(SamplePoint) / sizeof(double));
-  }
+  shuffles_.strata_each(
+      draws.data(), placed, n,
+      [&](std::size_t p) {
+        SplitMix64 rng(keys[p], time_stream);
+        rng.discard(placed[p] + 1);
+        return rng;
+      },
+      &out.data()->t, sizeof(SamplePoint) / sizeof(double));
 }
 
 }  // namespace shutter

@@ -74,6 +74,34 @@ constexpr auto few_slab_scales = [] {
   return scales;
 }();
 
+// strata() for pixels of exactly N < enumerated_below values each, one pixel after another:
+// field_below() inline on each field, with no rng, and a pixel left (its bit set in the
+// result) wherever a field falls where field_below() may reject it.
+template <std::uint32_t N>
+std::uint64_t few_strata_each(const std::uint64_t* draws, std::size_t pixels, double* out,
+                              std::size_t stride) {
+  constexpr std::uint64_t low = (std::uint64_t{1} << field_bits) - 1;
+  const EnumeratedPermutations& all = every_permutation_twice_over(N);
+  const double scale = few_slab_scales[N];
+  std::uint64_t left = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const std::uint64_t* own = draws + p * (N + 1);
+    const std::uint64_t choice = own[N];
+    const std::uint64_t r = std::uint64_t{field(choice, 1)} * N;
+    const std::uint64_t s = std::uint64_t{field(choice, 2)} * N;
+    const std::uint64_t pick = std::uint64_t{field(choice, 0)} * all.count;
+    const bool unsure = (r & low) < N || (s & low) < N || (pick & low) < all.count;
+    left |= std::uint64_t{unsure} << p;
+    const SlabShuffles::Order slabs(
+        all.twice_over.data() + 2 * N * (pick >> field_bits) + (r >> field_bits),
+        static_cast<std::uint32_t>(s >> field_bits), N);
+    for (std::uint32_t i = 0; i < N; ++i) {
+      out[(p * N + i) * stride] = slab_coordinate(slab_place(slabs[i], field(own[i], 0)), scale);
+    }
+  }
+  return left;
+}
+
 }  // namespace
 
 SlabShuffles::SlabShuffles() : pool_(pool_size, twice_over_permutation) {}
@@ -106,6 +134,24 @@ void SlabShuffles::strata(std::uint64_t choice, std::span<const std::uint64_t> p
     write_strata_scalar(slabs, places.data(), place_field, n, few_slab_scales[n], out, stride);
   } else {
     write_strata(slabs, places.data(), place_field, n, out, stride);
+  }
+}
+
+std::uint64_t SlabShuffles::full_strata_each(const std::uint64_t* draws, std::size_t count,
+                                             std::size_t n, double* out, std::size_t stride) const {
+  switch (n) {
+    case 1:
+      return few_strata_each<1>(draws, count, out, stride);
+    case 2:
+      return few_strata_each<2>(draws, count, out, stride);
+    case 3:
+      return few_strata_each<3>(draws, count, out, stride);
+    case 4:
+      return few_strata_each<4>(draws, count, out, stride);
+    case 5:
+      return few_strata_each<5>(draws, count, out, stride);
+    default:
+      return count == most_at_once ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
   }
 }
 

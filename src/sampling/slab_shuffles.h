@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 
@@ -56,7 +57,37 @@ class SlabShuffles {
   void strata(std::uint64_t choice, std::span<const std::uint64_t> places, int place_field,
               SplitMix64& rng, double* out, std::size_t stride) const;
 
+  // strata() for several pixels of up to n values each, as a per-pixel pattern draws them:
+  // pixel p's draws are draws[p(n+1), (p+1)(n+1)), its places the first placed[p] and its
+  // choice the next, and its values go to out + p·n·stride on; rng_of(p) makes its rng, asked
+  // only where a field is rejected. Pixels of all n values, below six, take an inline path.
+  template <class RngOf>
+  void strata_each(const std::uint64_t* draws, std::span<const std::size_t> placed, std::size_t n,
+                   const RngOf& rng_of, double* out, std::size_t stride) const {
+    for (std::size_t first = 0; first < placed.size(); first += most_at_once) {
+      const std::size_t count = std::min(most_at_once, placed.size() - first);
+      const std::uint64_t left =
+          full_strata_each(draws + first * (n + 1), count, n, out + first * n * stride, stride);
+      for (std::size_t p = first; p < first + count; ++p) {
+        const std::size_t m = placed[p];
+        if (m == n && !(left >> (p - first) & 1)) continue;
+        const std::uint64_t* own = draws + p * (n + 1);
+        SplitMix64 rng = rng_of(p);
+        strata(own[m], {own, m}, 0, rng, out + p * n * stride, stride);
+      }
+    }
+  }
+
  private:
+  // The pixels full_strata_each() takes at once: one bit each in what it returns.
+  static constexpr std::size_t most_at_once = 64;
+  // strata() for pixels p < count of n values each, field 0 of draws[p(n+1), p(n+1)+n) their
+  // places and draws[p(n+1)+n] their choice, written from out + p·n·stride; each only where no
+  // field needs the rng. Returns the pixels it leaves (bit p set) for strata(): every one from
+  // six values on. Below six it writes all n values of every pixel, whatever it leaves.
+  std::uint64_t full_strata_each(const std::uint64_t* draws, std::size_t count, std::size_t n,
+                                 double* out, std::size_t stride) const;
+
   PrecomputedSets<std::uint32_t> pool_;  // each permutation written twice over
 };
 
