@@ -9,12 +9,16 @@
 
 namespace shutter {
 
-// Eight pattern points at a time in vector registers, for the patterns cheap enough that the
-// stores are their bottleneck: written one coordinate at a time, eight points are 24 scalar
-// stores. GCC's vector extensions keep every operation exact or rounded once, the same bits
-// at every vector width (core/vector_clones.h).
+// Pattern values in the lanes of vector registers: eight points at a time, for the patterns
+// cheap enough that the stores are their bottleneck (written one coordinate at a time, eight
+// points are 24 scalar stores), or one pixel's few values. GCC's vector extensions keep every
+// operation exact or rounded once, the same bits at every vector width (core/vector_clones.h).
 typedef std::uint64_t EightWords __attribute__((vector_size(64)));
 typedef double EightDoubles __attribute__((vector_size(64)));
+// Four lanes, for the few values of one pixel, which the compiler does not put in lanes unasked.
+typedef std::uint32_t FourSlabs __attribute__((vector_size(16)));
+typedef std::uint64_t FourWords __attribute__((vector_size(32)));
+typedef double FourDoubles __attribute__((vector_size(32)));
 
 inline EightWords load_eight(const std::uint64_t* words) {
   EightWords v;
@@ -22,17 +26,20 @@ inline EightWords load_eight(const std::uint64_t* words) {
   return v;
 }
 
-// field(draw, k) of eight draws (draw_fields.h).
-inline EightWords eight_fields(EightWords draws, int k) {
+// field(draw, k) of each lane's draw (draw_fields.h): EightWords or FourWords.
+template <class Words>
+inline Words lane_fields(Words draws, int k) {
   constexpr std::uint64_t mask = (std::uint64_t{1} << field_bits) - 1;
   return (draws >> (1 + field_bits * k)) & mask;
 }
 
 // Packed slab numerators (slab_coordinates.h) below 2^52 as coordinates, by the same exact
-// conversion through the mantissa of 2^52 and one multiplication.
-inline EightDoubles eight_coordinates(EightWords packed, double scale) {
+// conversion through the mantissa of 2^52 and one multiplication: Doubles of as many lanes as
+// Words.
+template <class Doubles, class Words>
+inline Doubles lane_coordinates(Words packed, double scale) {
   constexpr std::uint64_t two_52_bits = 0x4330000000000000ULL;
-  return (std::bit_cast<EightDoubles>(packed | two_52_bits) - 0x1.0p52) * scale;
+  return (std::bit_cast<Doubles>(packed | two_52_bits) - 0x1.0p52) * scale;
 }
 
 // x[i], y[i], t[i] as out[i], i < 8: six shuffles of two vectors and three full-width stores.

@@ -8,6 +8,7 @@
 
 #include "core/vector_clones.h"
 #include "sampling/permutation.h"
+#include "sampling/point_lanes.h"
 #include "sampling/slab_coordinates.h"
 
 namespace shutter {
@@ -74,6 +75,28 @@ constexpr auto few_slab_scales = [] {
   return scales;
 }();
 
+// write_strata_scalar() for N ≤ 4 values, slab i being rotated[i] + s wrapped below N, in
+// lanes: integer operations, then the same exact conversion and one multiplication, so the
+// same bits. The lanes past N are unused.
+template <std::uint32_t N>
+void write_strata_in_lanes(const std::uint32_t* rotated, std::uint32_t s,
+                           const std::uint64_t* places, double scale, double* out,
+                           std::size_t stride) {
+  static_assert(N <= 4);
+  FourSlabs slab{};
+  FourWords place{};
+  for (std::uint32_t i = 0; i < N; ++i) {
+    slab[i] = rotated[i];
+    place[i] = places[i];
+  }
+  slab += s;
+  slab = slab >= N ? slab - N : slab;
+  const FourWords packed =
+      __builtin_convertvector(slab, FourWords) << field_bits | lane_fields(place, 0);
+  const FourDoubles values = lane_coordinates<FourDoubles>(packed, scale);
+  for (std::uint32_t i = 0; i < N; ++i) out[i * stride] = values[i];
+}
+
 // strata() for pixels of exactly N < enumerated_below values each, one pixel after another:
 // field_below() inline on each field, with no rng, and a pixel left (its bit set in the
 // result) wherever a field falls where field_below() may reject it.
@@ -92,11 +115,13 @@ std::uint64_t few_strata_each(const std::uint64_t* draws, std::size_t pixels, do
     const std::uint64_t pick = std::uint64_t{field(choice, 0)} * all.count;
     const bool unsure = (r & low) < N || (s & low) < N || (pick & low) < all.count;
     left |= std::uint64_t{unsure} << p;
-    const SlabShuffles::Order slabs(
-        all.twice_over.data() + 2 * N * (pick >> field_bits) + (r >> field_bits),
-        static_cast<std::uint32_t>(s >> field_bits), N);
-    for (std::uint32_t i = 0; i < N; ++i) {
-      out[(p * N + i) * stride] = slab_coordinate(slab_place(slabs[i], field(own[i], 0)), scale);
+    const std::uint32_t* rotated =
+        all.twice_over.data() + 2 * N * (pick >> field_bits) + (r >> field_bits);
+    const auto shift = static_cast<std::uint32_t>(s >> field_bits);
+    if constexpr (N <= 4) {
+      write_strata_in_lanes<N>(rotated, shift, own, scale, out + p * N * stride, stride);
+    } else {
+      write_strata_scalar({rotated, shift, N}, own, 0, N, scale, out + p * N * stride, stride);
     }
   }
   return left;

@@ -36,13 +36,15 @@ SHUTTER_VECTOR_CLONES void place_in_cells(const std::uint64_t* starts, const std
     std::size_t i = 0;
     for (; i + 8 <= count; i += 8) {
       const EightWords d = load_eight(draws + i);
-      const EightWords px = load_eight(x_starts + i) + ((eight_fields(d, 0) * span) >> 20);
-      const EightWords py = load_eight(y_starts + i) + ((eight_fields(d, 1) * span) >> 20);
+      const EightWords px = load_eight(x_starts + i) + ((lane_fields(d, 0) * span) >> 20);
+      const EightWords py = load_eight(y_starts + i) + ((lane_fields(d, 1) * span) >> 20);
       EightDoubles t = {};
       if constexpr (dims == 3) {
-        t = eight_coordinates(load_eight(t_starts + i) + ((eight_fields(d, 2) * span) >> 20), st);
+        t = lane_coordinates<EightDoubles>(
+            load_eight(t_starts + i) + ((lane_fields(d, 2) * span) >> 20), st);
       }
-      store_eight(eight_coordinates(px, sx), eight_coordinates(py, sy), t, out + i);
+      store_eight(lane_coordinates<EightDoubles>(px, sx), lane_coordinates<EightDoubles>(py, sy), t,
+                  out + i);
     }
     for (; i < count; ++i) {
       const std::uint64_t d = draws[i];
