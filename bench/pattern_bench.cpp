@@ -1,8 +1,8 @@
 // Points per second of every pattern in 3D at n = 16, 64 and 256, as the renderer calls them
 // (one pixel key after another). Best candidate and Poisson disk are also measured designing a
 // set from scratch, which the renderer does once per size and then reuses. Beside the points,
-// what else a render shaped to motion pays for them: a new model cell's verdict, and each
-// packet's motion query.
+// what else a render shaped to motion pays for them: a new model cell's verdict, a moving
+// packet's lookup of its cell's, and each packet's motion query.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -79,6 +79,28 @@ void model_cell(benchmark::State& state, const PixelMotion& motion) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+// A moving packet of auto whose cell's verdict is kept, as the renderer asks for every packet
+// after the cell's first: the cell found from the motion, its verdict looked up, and the
+// chosen candidate's points. Points per second, as per_packet's.
+void moving_packet(benchmark::State& state, const PixelMotion& motion) {
+  const auto pattern = make_pattern({.name = "auto", .dims = 3, .space_time = SpaceTime::Motion});
+  constexpr int packet = 16;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<SamplePoint> points(packet * n);
+  std::vector<std::size_t> placed(packet);
+  std::vector<std::uint64_t> keys(packet);
+  // The verdict, outside the timing.
+  pattern->generate_moving_pixels({keys.data(), 1}, motion, {points.data(), n}, {placed.data(), 1});
+  int block = 0;
+  for (auto _ : state) {
+    for (int lane = 0; lane < packet; ++lane) keys[lane] = pixel_key(1, 0, block, lane);
+    ++block;
+    pattern->generate_moving_pixels(keys, motion, points, placed);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * packet * state.range(0));
 }
 
 // The motion of every 4x4 packet of a 640x360 frame (render/pixel_motion_field.h), as the
@@ -161,6 +183,12 @@ const bool registered = [] {
         ->Arg(64)
         ->MinTime(0.1)
         ->Unit(benchmark::kMicrosecond);
+  }
+  for (const auto& [name, motion] : {std::pair{"spoke", spoke}, std::pair{"picket", picket}}) {
+    benchmark::RegisterBenchmark(("moving_packet/" + std::string(name)).c_str(), moving_packet,
+                                 motion)
+        ->Arg(4)
+        ->Arg(16);
   }
   for (const char* scene : {"wagon_wheel", "slow_wheel", "picket_fence", "checkerboard"}) {
     benchmark::RegisterBenchmark(("motion_field/" + std::string(scene)).c_str(), motion_field,

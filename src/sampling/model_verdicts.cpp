@@ -10,6 +10,7 @@
 #include <span>
 
 #include "core/mapped_allocator.h"
+#include "sampling/octave_steps.h"
 
 namespace shutter {
 
@@ -61,17 +62,8 @@ struct ModelCell {
   MovingBar bar() const;
 };
 
-struct Steps {
-  int per_octave;
-  int exponent_of(double v) const {
-    return static_cast<int>(std::lround(per_octave * std::log2(v)));
-  }
-  double value_of(int exponent) const {
-    return std::exp2(static_cast<double>(exponent) / per_octave);
-  }
-  double spread() const { return 1.0 / per_octave; }
-};
-constexpr Steps coarse{2}, fine{8};
+const OctaveSteps<2> coarse;
+const OctaveSteps<8> fine;
 
 // In octaves: below a quarter of a domain a shutter, still, unless bars repeat closer and it
 // is a quarter of their period (a far fence's pickets, a few to a pixel, pass whole periods
@@ -94,8 +86,8 @@ ModelCell model_cell(const PixelMotion& motion) {
     cell.period = std::max(coarse.exponent_of(motion.bar_period), cell.width + 1);
   }
   const bool passes_periods =
-      cell.period != none && std::log2(motion.fastest / motion.bar_period) >= still_below;
-  if (motion.fastest > 0 && (std::log2(motion.fastest) >= still_below || passes_periods)) {
+      cell.period != none && at_least_octaves<still_below>(motion.fastest / motion.bar_period);
+  if (motion.fastest > 0 && (at_least_octaves<still_below>(motion.fastest) || passes_periods)) {
     const double speed = std::min(motion.fastest, std::exp2(fastest));
     cell.speed = cell.period == none ? coarse.exponent_of(speed)
                                      : fine.exponent_of(speed / motion.bar_period);
