@@ -75,6 +75,16 @@ constexpr auto few_slab_scales = [] {
   return scales;
 }();
 
+// The n values of one order, in whichever loop is the faster for n.
+void write_slabs(SlabShuffles::Order slabs, const std::uint64_t* places, int place_field,
+                 std::uint32_t n, double* out, std::size_t stride) {
+  if (n <= few_slabs) {
+    write_strata_scalar(slabs, places, place_field, n, few_slab_scales[n], out, stride);
+  } else {
+    write_strata(slabs, places, place_field, n, out, stride);
+  }
+}
+
 // write_strata_scalar() for N ≤ 4 values, slab i being rotated[i] + s wrapped below N, in
 // lanes: integer operations, then the same exact conversion and one multiplication, so the
 // same bits. The lanes past N are unused.
@@ -97,6 +107,21 @@ void write_strata_in_lanes(const std::uint32_t* rotated, std::uint32_t s,
   for (std::uint32_t i = 0; i < N; ++i) out[i * stride] = values[i];
 }
 
+// A pixel's rotation r and slab shift s of n slabs from its choice's fields 1 and 2, as
+// field_below() makes them uniform in [0, n), with no rng: `unsure` where either field falls
+// where field_below() may reject it, and then only field_below() decides.
+struct Shifts {
+  std::uint32_t r, s;
+  bool unsure;
+};
+Shifts shifts_of(std::uint64_t choice, std::uint32_t n) {
+  constexpr std::uint64_t low = (std::uint64_t{1} << field_bits) - 1;
+  const std::uint64_t r = std::uint64_t{field(choice, 1)} * n;
+  const std::uint64_t s = std::uint64_t{field(choice, 2)} * n;
+  return {static_cast<std::uint32_t>(r >> field_bits), static_cast<std::uint32_t>(s >> field_bits),
+          (r & low) < n || (s & low) < n};
+}
+
 // strata() for pixels of exactly N < enumerated_below values each, one pixel after another:
 // field_below() inline on each field, with no rng, and a pixel left (its bit set in the
 // result) wherever a field falls where field_below() may reject it.
@@ -110,19 +135,33 @@ std::uint64_t few_strata_each(const std::uint64_t* draws, std::size_t pixels, do
   for (std::size_t p = 0; p < pixels; ++p) {
     const std::uint64_t* own = draws + p * (N + 1);
     const std::uint64_t choice = own[N];
-    const std::uint64_t r = std::uint64_t{field(choice, 1)} * N;
-    const std::uint64_t s = std::uint64_t{field(choice, 2)} * N;
+    const Shifts shifts = shifts_of(choice, N);
     const std::uint64_t pick = std::uint64_t{field(choice, 0)} * all.count;
-    const bool unsure = (r & low) < N || (s & low) < N || (pick & low) < all.count;
-    left |= std::uint64_t{unsure} << p;
-    const std::uint32_t* rotated =
-        all.twice_over.data() + 2 * N * (pick >> field_bits) + (r >> field_bits);
-    const auto shift = static_cast<std::uint32_t>(s >> field_bits);
+    left |= std::uint64_t{shifts.unsure || (pick & low) < all.count} << p;
+    const std::uint32_t* rotated = all.twice_over.data() + 2 * N * (pick >> field_bits) + shifts.r;
     if constexpr (N <= 4) {
-      write_strata_in_lanes<N>(rotated, shift, own, scale, out + p * N * stride, stride);
+      write_strata_in_lanes<N>(rotated, shifts.s, own, scale, out + p * N * stride, stride);
     } else {
-      write_strata_scalar({rotated, shift, N}, own, 0, N, scale, out + p * N * stride, stride);
+      write_strata_scalar({rotated, shifts.s, N}, own, 0, N, scale, out + p * N * stride, stride);
     }
+  }
+  return left;
+}
+
+// The same for pixels of n ≥ enumerated_below values, from the pool of n's permutations: its
+// field 0 picks one by its low bits, which needs no rejection (the pool's size is a power of
+// two, so they are the remainder order() takes).
+std::uint64_t pooled_strata_each(const PrecomputedSets<std::uint32_t>::Pool& pool,
+                                 const std::uint64_t* draws, std::size_t pixels, std::uint32_t n,
+                                 double* out, std::size_t stride) {
+  const std::size_t pick_mask = pool.size() - 1;
+  std::uint64_t left = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const std::uint64_t* own = draws + p * (n + 1);
+    const Shifts shifts = shifts_of(own[n], n);
+    left |= std::uint64_t{shifts.unsure} << p;
+    write_slabs({pool[field(own[n], 0) & pick_mask].data() + shifts.r, shifts.s, n}, own, 0, n,
+                out + p * n * stride, stride);
   }
   return left;
 }
@@ -154,16 +193,12 @@ void SlabShuffles::strata(std::uint64_t choice, std::span<const std::uint64_t> p
                           int place_field, SplitMix64& rng, double* out,
                           std::size_t stride) const {
   const auto n = static_cast<std::uint32_t>(places.size());
-  const SlabShuffles::Order slabs = order(n, choice, rng);
-  if (n <= few_slabs) {
-    write_strata_scalar(slabs, places.data(), place_field, n, few_slab_scales[n], out, stride);
-  } else {
-    write_strata(slabs, places.data(), place_field, n, out, stride);
-  }
+  write_slabs(order(n, choice, rng), places.data(), place_field, n, out, stride);
 }
 
 std::uint64_t SlabShuffles::full_strata_each(const std::uint64_t* draws, std::size_t count,
                                              std::size_t n, double* out, std::size_t stride) const {
+  if (n == 0) return 0;  // nothing to write
   switch (n) {
     case 1:
       return few_strata_each<1>(draws, count, out, stride);
@@ -176,7 +211,8 @@ std::uint64_t SlabShuffles::full_strata_each(const std::uint64_t* draws, std::si
     case 5:
       return few_strata_each<5>(draws, count, out, stride);
     default:
-      return count == most_at_once ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+      return pooled_strata_each(pool_.get(n), draws, count, static_cast<std::uint32_t>(n), out,
+                                stride);
   }
 }
 

@@ -60,7 +60,7 @@ class SlabShuffles {
   // strata() for several pixels of up to n values each, as a per-pixel pattern draws them:
   // pixel p's draws are draws[p(n+1), (p+1)(n+1)), its places the first placed[p] and its
   // choice the next, and its values go to out + p·n·stride on; rng_of(p) makes its rng, asked
-  // only where a field is rejected. Pixels of all n values, below six, take an inline path.
+  // only where a field is rejected. Pixels of all n values take an inline path.
   template <class RngOf>
   void strata_each(const std::uint64_t* draws, std::span<const std::size_t> placed, std::size_t n,
                    const RngOf& rng_of, double* out, std::size_t stride) const {
@@ -83,8 +83,8 @@ class SlabShuffles {
   static constexpr std::size_t most_at_once = 64;
   // strata() for pixels p < count of n values each, field 0 of draws[p(n+1), p(n+1)+n) their
   // places and draws[p(n+1)+n] their choice, written from out + p·n·stride; each only where no
-  // field needs the rng. Returns the pixels it leaves (bit p set) for strata(): every one from
-  // six values on. Below six it writes all n values of every pixel, whatever it leaves.
+  // field needs the rng. Returns the pixels it leaves (bit p set) for strata(); it writes all n
+  // values of every pixel, whatever it leaves.
   std::uint64_t full_strata_each(const std::uint64_t* draws, std::size_t count, std::size_t n,
                                  double* out, std::size_t stride) const;
 
