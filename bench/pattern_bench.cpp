@@ -35,25 +35,33 @@ void per_pixel(benchmark::State& state, const std::string& name, bool padded) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-// A 4x4 packet of pixels at once, as the renderer asks (render/frame_renderer.cpp); points per
-// second, as above.
-void per_packet(benchmark::State& state, const std::string& name, bool padded) {
-  const auto pattern = make_pattern(
-      {.name = name, .dims = 3, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube});
+// `generate` on a 4x4 packet of pixels at once, as the renderer asks
+// (render/frame_renderer.cpp), after one untimed call that builds whatever the pattern keeps;
+// points per second, as above.
+template <class Generate>
+void time_packets(benchmark::State& state, const Generate& generate) {
   constexpr int packet = 16;
   const auto n = static_cast<std::size_t>(state.range(0));
   std::vector<SamplePoint> points(packet * n);
   std::vector<std::size_t> placed(packet);
   std::vector<std::uint64_t> keys(packet);
-  pattern->generate(0, {points.data(), n});
+  generate(keys, points, placed);
   int block = 0;
   for (auto _ : state) {
     for (int lane = 0; lane < packet; ++lane) keys[lane] = pixel_key(1, 0, block, lane);
     ++block;
-    pattern->generate_pixels(keys, points, placed);
+    generate(keys, points, placed);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * packet * state.range(0));
+}
+
+void per_packet(benchmark::State& state, const std::string& name, bool padded) {
+  const auto pattern = make_pattern(
+      {.name = name, .dims = 3, .space_time = padded ? SpaceTime::Padded : SpaceTime::Cube});
+  time_packets(state, [&](const auto& keys, auto& points, auto& placed) {
+    pattern->generate_pixels(keys, points, placed);
+  });
 }
 
 // One model cell's verdict for auto (sampling/model_verdicts.h), measured from scratch each
@@ -81,26 +89,14 @@ void model_cell(benchmark::State& state, const PixelMotion& motion) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// A moving packet of auto whose cell's verdict is kept, as the renderer asks for every packet
-// after the cell's first: the cell found from the motion, its verdict looked up, and the
-// chosen candidate's points. Points per second, as per_packet's.
+// A moving packet of auto whose cell's verdict is kept (the untimed call measures it), as the
+// renderer asks for every packet after the cell's first: the cell found from the motion, its
+// verdict looked up, and the chosen candidate's points.
 void moving_packet(benchmark::State& state, const PixelMotion& motion) {
   const auto pattern = make_pattern({.name = "auto", .dims = 3, .space_time = SpaceTime::Motion});
-  constexpr int packet = 16;
-  const auto n = static_cast<std::size_t>(state.range(0));
-  std::vector<SamplePoint> points(packet * n);
-  std::vector<std::size_t> placed(packet);
-  std::vector<std::uint64_t> keys(packet);
-  // The verdict, outside the timing.
-  pattern->generate_moving_pixels({keys.data(), 1}, motion, {points.data(), n}, {placed.data(), 1});
-  int block = 0;
-  for (auto _ : state) {
-    for (int lane = 0; lane < packet; ++lane) keys[lane] = pixel_key(1, 0, block, lane);
-    ++block;
+  time_packets(state, [&](const auto& keys, auto& points, auto& placed) {
     pattern->generate_moving_pixels(keys, motion, points, placed);
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * packet * state.range(0));
+  });
 }
 
 // The motion of every 4x4 packet of a 640x360 frame (render/pixel_motion_field.h), as the
